@@ -12,7 +12,6 @@
 #include <string>
 
 #include "cli_runner.hpp"
-#include "glidekit/analysis/steady_glide.hpp"
 #include "glidekit/dynamics/dynamics.hpp"
 #include "glidekit/io/sim_config.hpp"
 #include "glidekit/io/sim_output.hpp"
@@ -21,65 +20,9 @@
 namespace glidekit {
 namespace {
 
-struct Mean {
-  double speed = 0, pitch = 0, alpha = 0, glide = 0, rho = 0;
-  int n = 0;
-};
-
-/// Means of the recorded columns over rows with phase == `phase` and depth in [z0, z1].
 const char* kSlocumRun =
     "vehicle: {builtin: slocum-like}\nocean: {builtin: east-sea-summer}\n"
     "mission: {yoyo: {dive_depth_m: 200, climb_depth_m: 10, pitch_deg: 26, cycles: 2}}\n";
-
-std::size_t column(const sim::Data& d, const char* name) {
-  const auto it = std::find(d.columns.begin(), d.columns.end(), name);
-  EXPECT_NE(it, d.columns.end()) << name;
-  return static_cast<std::size_t>(it - d.columns.begin());
-}
-
-TEST(SimulateLibrary, SlocumLikeAgreesWithSteadyGlideAfterTransients) {
-  // Uniform water (the density of 100 m everywhere) and an incompressible hull, so a glide can
-  // become steady: in the middle of each glide of the second cycle the simulated speed, angle
-  // of attack and glide angle match the steady-glide solver at the row's net mass and pitch.
-  // (In east-sea-summer with the compressible hull the glider decelerates through the dive and
-  // the same comparison differs by 1.4 % in speed.)
-  io::SimRun r = io::read_sim_run(io::load_run_text(
-      kSlocumRun, "<test>",
-      {"vehicle.hull.compressibility_per_dbar=0", "vehicle.hull.thermal_expansion_per_c=0"}));
-  r.model.water_override = dynamics::WaterTable::uniform(r.model.ocean->water_at(100.0));
-  r.model.finalize();
-  sim::Data d;
-  sim::run(r.model, d);
-  ASSERT_FALSE(d.failed) << d.end_reason;
-  ASSERT_EQ(d.cycles.size(), 2u);
-  const std::size_t n = d.columns.size();
-  const std::size_t cz = column(d, "depth_m"), cp = column(d, "pitch_deg"),
-                    ca = column(d, "angle_of_attack_deg"),
-                    cs = column(d, "speed_through_water_m_s"), cg = column(d, "glide_angle_deg"),
-                    cph = column(d, "phase"), cr = column(d, "density_kg_m3"),
-                    cm = column(d, "net_mass_kg"), cc = column(d, "cycles_completed");
-  int checked[2] = {0, 0};
-  double worst_v = 0, worst_a = 0, worst_g = 0;
-  for (std::size_t i = 0; i + n <= d.rows.size(); i += 10 * n) {
-    const double* x = &d.rows[i];
-    const int phase = static_cast<int>(x[cph]);
-    if (x[cc] != 1 || phase > 1 || x[cz] < 90 || x[cz] > 130) continue;
-    const analysis::SteadyGlide sg(*r.model.vehicle, r.model.hydro, x[cr]);
-    const analysis::GlideSolution s = sg.from_net_mass_and_pitch(x[cm], x[cp] * kDegToRad);
-    ASSERT_TRUE(s.feasible) << s.reason;
-    worst_v = std::max(worst_v, std::abs(x[cs] / s.speed_m_s - 1));
-    worst_a = std::max(worst_a, std::abs(x[ca] * kDegToRad / s.angle_of_attack_rad - 1));
-    worst_g = std::max(worst_g, std::abs(x[cg] * kDegToRad / s.glide_angle_rad - 1));
-    ++checked[phase];
-  }
-  std::printf("slocum-like vs steady glide: speed %.3g, alpha %.3g, glide angle %.3g (relative)\n",
-              worst_v, worst_a, worst_g);
-  EXPECT_GT(checked[0], 3);
-  EXPECT_GT(checked[1], 3);
-  EXPECT_LT(worst_v, 0.01);
-  EXPECT_LT(worst_a, 0.01);
-  EXPECT_LT(worst_g, 0.01);
-}
 
 TEST(SimulateLibrary, EnergyAccountAndSummary) {
   io::SimRun r = io::read_sim_run(io::load_run_text(kSlocumRun, "<test>"));

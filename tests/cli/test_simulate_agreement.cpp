@@ -1,7 +1,13 @@
 // The 6-DOF simulation against the steady-glide solver, and dive/climb symmetry, for the
-// prestero-based east-sea-60kg (the lift-drag slocum-like case is in test_simulate.cpp).
-// Uniform water (of the vehicle's mean density) and an incompressible hull, so that a glide
-// can become steady and a dive and a climb are mirror images.
+// prestero-based east-sea-60kg and the lift-drag slocum-like. Uniform water (of the vehicle's
+// mean density) and an incompressible hull, so that a glide can become steady and a dive and
+// a climb are mirror images.
+//
+// The mirror is a property of the physics; the pitch controller's deadband is not symmetric
+// in that sense: inside the band it holds whatever moving-mass command it had on entering,
+// and the way into the band differs between a dive (out of a surface inflection) and a climb
+// (out of a deep one). So the mirror and steady checks fly with deadband_deg 0, and a second
+// test checks what the deadband does promise: |pitch - target| within the band.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -26,10 +32,11 @@ struct Flight {
   sim::Data data;
 };
 
-Flight fly_uniform(const char* run_text) {
-  Flight f{io::read_sim_run(io::load_run_text(run_text, "<test>",
-                                              {"vehicle.hull.compressibility_per_dbar=0",
-                                               "vehicle.hull.thermal_expansion_per_c=0"})),
+Flight fly_uniform(const char* run_text, const char* deadband_set) {
+  Flight f{io::read_sim_run(io::load_run_text(
+               run_text, "<test>",
+               {"vehicle.hull.compressibility_per_dbar=0", "vehicle.hull.thermal_expansion_per_c=0",
+                deadband_set})),
            {}};
   // Water of exactly the vehicle's mean density, so that the engine's +/- range gives equal and
   // opposite net masses in the dive and the climb (a mirror needs a neutral vehicle).
@@ -44,9 +51,17 @@ Flight fly_uniform(const char* run_text) {
 const char* kEastSea =
     "vehicle: {builtin: east-sea-60kg}\nocean: {builtin: east-sea-summer}\n"
     "mission: {yoyo: {dive_depth_m: 200, climb_depth_m: 10, pitch_deg: 35, cycles: 2}}\n";
+const char* kSlocum =
+    "vehicle: {builtin: slocum-like}\nocean: {builtin: east-sea-summer}\n"
+    "mission: {yoyo: {dive_depth_m: 200, climb_depth_m: 10, pitch_deg: 26, cycles: 2}}\n";
+
+/// The middle of each glide of the second cycle, after the transients of the inflections.
+bool mid_glide(const double* x, std::size_t cc, std::size_t cph, std::size_t cz) {
+  return x[cc] == 1 && x[cph] <= 1 && x[cz] >= 90 && x[cz] <= 130;
+}
 
 void check_agreement_and_mirror(const char* run_text, const char* label) {
-  const Flight f = fly_uniform(run_text);
+  const Flight f = fly_uniform(run_text, "mission.pitch_control.deadband_deg=0");
   const sim::Data& d = f.data;
   ASSERT_FALSE(d.failed) << d.end_reason;
   ASSERT_EQ(d.cycles.size(), 2u);
@@ -61,9 +76,8 @@ void check_agreement_and_mirror(const char* run_text, const char* label) {
   int count[2] = {0, 0};
   for (std::size_t i = 0; i + n <= d.rows.size(); i += n) {
     const double* x = &d.rows[i];
+    if (!mid_glide(x, cc, cph, cz)) continue;
     const int phase = static_cast<int>(x[cph]);
-    // The middle of each glide of the second cycle, after the transients of the inflections.
-    if (x[cc] != 1 || phase > 1 || x[cz] < 90 || x[cz] > 130) continue;
     sum_v[phase] += x[cs];
     sum_p[phase] += std::abs(x[cp]);
     ++count[phase];
@@ -89,8 +103,40 @@ void check_agreement_and_mirror(const char* run_text, const char* label) {
   EXPECT_NEAR(p_climb / p_dive, 1.0, 0.01);
 }
 
+/// With the default 1 deg deadband: in the middle of every glide the pitch is held within the
+/// band of its target (and not just anywhere: the band is the controller's whole promise).
+void check_deadband(const char* run_text, double target_deg, const char* label) {
+  const Flight f = fly_uniform(run_text, "mission.pitch_control.deadband_deg=1");
+  const sim::Data& d = f.data;
+  ASSERT_FALSE(d.failed) << d.end_reason;
+  const std::size_t n = d.columns.size();
+  const std::size_t cz = col(d, "depth_m"), cp = col(d, "pitch_deg"), cph = col(d, "phase"),
+                    cc = col(d, "cycles_completed");
+  double worst = 0;
+  int count = 0;
+  for (std::size_t i = 0; i + n <= d.rows.size(); i += n) {
+    const double* x = &d.rows[i];
+    if (!mid_glide(x, cc, cph, cz)) continue;
+    worst = std::max(worst, std::abs(std::abs(x[cp]) - target_deg));
+    ++count;
+  }
+  std::printf("%s with a 1 deg deadband: worst |pitch| error %.3f deg over %d rows\n", label,
+              worst, count);
+  ASSERT_GT(count, 20);
+  EXPECT_LE(worst, 1.0 + 1e-3);  // the band, plus the drift of one controller tick
+}
+
 TEST(SimulateAgreement, EastSeaAgreesWithSteadyGlideAndDiveMirrorsClimb) {
   check_agreement_and_mirror(kEastSea, "east-sea-60kg (prestero)");
+}
+
+TEST(SimulateAgreement, SlocumLikeAgreesWithSteadyGlideAndDiveMirrorsClimb) {
+  check_agreement_and_mirror(kSlocum, "slocum-like (lift-drag)");
+}
+
+TEST(SimulateAgreement, DeadbandHoldsPitchWithinTheBand) {
+  check_deadband(kEastSea, 35, "east-sea-60kg");
+  check_deadband(kSlocum, 26, "slocum-like");
 }
 
 }  // namespace

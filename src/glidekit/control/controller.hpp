@@ -17,7 +17,8 @@
 namespace glidekit::control {
 
 /// Moving-mass feed-forward per phase [m]: the steady-glide trim position for the phase's
-/// engine volume and target pitch, computed by the caller (analysis/steady_glide).
+/// engine volume and target pitch, computed by the caller (sim::Model::finalize, from
+/// analysis/steady_glide).
 struct TrimFeedForward {
   double dive_m = 0, climb_m = 0, surface_m = 0;
   double for_phase(Phase p) const noexcept {
@@ -43,7 +44,8 @@ struct ControlLimits {
 };
 
 /// Reads `mission` (yoyo, pitch_control, heading_deg, heading_control, thruster) and
-/// `simulation` (controller_rate_hz; may be null). The trim is left zero for the caller.
+/// `simulation` (controller_rate_hz; may be null). The trim is left zero: sim::Model::finalize
+/// sets it.
 ControlParams read_control(cfg::Reader& mission, cfg::Reader* simulation,
                            const ControlLimits& limits);
 

@@ -85,15 +85,6 @@ OutputSettings read_output(cfg::Reader& o) {
   return out;
 }
 
-/// Moving-mass trim of the steady glide for engine volume dv at target pitch theta.
-double trim_for(const analysis::SteadyGlide& sg, const vehicle::Vehicle& v, double rho,
-                double V_hull, double dv, double theta, double fallback) {
-  const double m0 = v.mass_kg() - rho * (V_hull + dv);
-  const analysis::GlideSolution s = sg.from_net_mass_and_pitch(m0, theta);
-  if (!s.feasible || !s.moving_mass_position_m) return fallback;
-  return std::clamp(*s.moving_mass_position_m, v.moving_mass.x_min_m, v.moving_mass.x_max_m);
-}
-
 }  // namespace
 
 SimRun read_sim_run(const RunTree& run, const SimOverrides& overrides) {
@@ -132,18 +123,6 @@ SimRun read_sim_run(const RunTree& run, const SimOverrides& overrides) {
   if (overrides.out_dir) out.output.dir = *overrides.out_dir;
   run.check_unknown();
 
-  // Pitch feed-forward: the steady-glide trim per phase in the middle of the yo-yo band.
-  const auto& y = m.control.yoyo;
-  const double mid = 0.5 * (y.dive_depth_m + y.climb_depth_m);
-  const ocean::WaterProperties w = ocean->water_at(mid);
-  const double V_hull = dynamics::hull_volume(*v, w.pressure_dbar, w.temperature_c);
-  const analysis::SteadyGlide sg(*v, m.hydro, w.density_kg_m3);
-  const double centre = 0.5 * (v->moving_mass.x_min_m + v->moving_mass.x_max_m);
-  m.control.trim.dive_m =
-      trim_for(sg, *v, w.density_kg_m3, V_hull, -y.engine_volume_m3, -y.pitch_rad, centre);
-  m.control.trim.climb_m =
-      trim_for(sg, *v, w.density_kg_m3, V_hull, y.engine_volume_m3, y.pitch_rad, centre);
-  m.control.trim.surface_m = m.control.trim.climb_m;
   m.finalize();
   return out;
 }

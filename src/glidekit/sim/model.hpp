@@ -59,7 +59,9 @@ struct Model {
   std::optional<ocean::LocalFrame> frame;  // NED <-> latitude/longitude at the ocean's origin
 
   /// Build dyn (samples the ocean's water column down to the bottom, or below the deepest
-  /// inflection) and check the pieces fit. Throws InputError.
+  /// inflection, or takes water_override), set control.trim (the pitch feed-forward: the
+  /// steady-glide trim in that water in the middle of the yo-yo band) and check the pieces
+  /// fit. Throws InputError.
   void finalize();
 };
 

@@ -2,9 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 
+#include "glidekit/analysis/steady_glide.hpp"
 #include "glidekit/core/error.hpp"
 #include "glidekit/dynamics/dynamics.hpp"
 
@@ -111,6 +113,33 @@ bool end(Data& d, std::string reason, bool failed) {
 
 }  // namespace
 
+namespace {
+
+/// Pitch feed-forward per phase: the steady-glide moving-mass trim at the target pitch.
+control::TrimFeedForward steady_trim(const vehicle::Vehicle& v, const std::shared_ptr<const hydro::HydroModel>& h,
+                                     const dynamics::WaterTable& water,
+                                     const control::YoyoParams& y) {
+  // The steady glide (analysis/steady_glide, Graver 2005 sec. 4.3) at the target pitch with
+  // the engine at either end of its range, in the water in the middle of the yo-yo band.
+  const ocean::WaterProperties w = water.at(0.5 * (y.dive_depth_m + y.climb_depth_m));
+  const double V_hull = dynamics::hull_volume(v, w.pressure_dbar, w.temperature_c);
+  const analysis::SteadyGlide sg(v, h, w.density_kg_m3);
+  const double centre = 0.5 * (v.moving_mass.x_min_m + v.moving_mass.x_max_m);
+  const auto trim = [&](double dv, double theta) {
+    const double m0 = v.mass_kg() - w.density_kg_m3 * (V_hull + dv);
+    const analysis::GlideSolution s = sg.from_net_mass_and_pitch(m0, theta);
+    if (!s.feasible || !s.moving_mass_position_m) return centre;
+    return std::clamp(*s.moving_mass_position_m, v.moving_mass.x_min_m, v.moving_mass.x_max_m);
+  };
+  control::TrimFeedForward t;
+  t.dive_m = trim(-y.engine_volume_m3, -y.pitch_rad);
+  t.climb_m = trim(y.engine_volume_m3, y.pitch_rad);
+  t.surface_m = t.climb_m;
+  return t;
+}
+
+}  // namespace
+
 void Model::finalize() {
   if (!vehicle || !hydro || !ocean)
     throw InputError(
@@ -138,6 +167,9 @@ void Model::finalize() {
   max_depth_m = std::min(max_depth_m, dyn.water.max_depth_m());
   dyn.finalize();
   frame.emplace(ocean->origin());
+  // Pitch feed-forward from the water the dynamics will fly in (so that a water override, a
+  // test's uniform ocean or the Python module's, trims for the water it actually gets).
+  control.trim = steady_trim(*vehicle, hydro, dyn.water, control.yoyo);
 }
 
 dynamics::Inputs inputs_at(const Model& m, const Data& d, double t_s) noexcept {
