@@ -97,40 +97,56 @@ class Uniform : public ocean::CurrentField {
   Vector3 v_;
 };
 
-TEST(Invariants, UniformCurrentAddsCurrentTimesTimeToTheTrack) {
-  // Galilean invariance: the same yo-yo in still water and in a uniform current; the track
-  // over ground in the current is the still-water track plus v_c t.
-  const Vector3 vc(0.25, -0.4, 0.0);
+/// Worst |p_current - (p_still + v_c t)| over the recorded track, and the two water tracks'
+/// difference, for one RK4 step.
+struct GalileanGap {
+  double worst_m = 0, water_track_m = 0, travelled_m = 0;
+};
+
+GalileanGap galilean_gap(const Vector3& vc, double step_s) {
   Model still = testing::simple_run();
   Model moving = testing::simple_run(std::make_shared<Uniform>(vc));
   still.settings.duration_s = moving.settings.duration_s = 900.0;
-  // The two runs integrate different variables (nu over ground differs by R^T v_c), so they
-  // differ by the RK4 truncation error, O(h^4): 3.6e-6 m at h = 0.25 s, 2.3e-7 m at 0.125 s.
-  still.settings.step_s = moving.settings.step_s = 0.125;
+  still.settings.step_s = moving.settings.step_s = step_s;
   still.finalize();
   moving.finalize();
   Data a, b;
   run(still, a);
   run(moving, b);
-  ASSERT_FALSE(a.failed) << a.end_reason;
-  ASSERT_FALSE(b.failed) << b.end_reason;
-  ASSERT_EQ(a.rows.size(), b.rows.size());
-  const std::size_t n = a.columns.size(), rows = a.rows.size() / n;
-  ASSERT_GT(rows, 800u);
-  double worst = 0, travelled = 0;
+  EXPECT_FALSE(a.failed) << a.end_reason;
+  EXPECT_FALSE(b.failed) << b.end_reason;
+  EXPECT_EQ(a.rows.size(), b.rows.size());
+  GalileanGap g;
+  const std::size_t n = a.columns.size(), rows = std::min(a.rows.size(), b.rows.size()) / n;
+  EXPECT_GT(rows, 800u);
   for (std::size_t i = 0; i < rows; ++i) {
     const double t = a.rows[i * n];
     for (int k = 0; k < 3; ++k) {
       const double pa = a.rows[i * n + 1 + k], pb = b.rows[i * n + 1 + k];
-      worst = std::max(worst, std::abs(pb - (pa + vc[k] * t)));
+      g.worst_m = std::max(g.worst_m, std::abs(pb - (pa + vc[k] * t)));
     }
-    travelled = std::max(travelled, std::hypot(a.rows[i * n + 1], a.rows[i * n + 2]));
+    g.travelled_m = std::max(g.travelled_m, std::hypot(a.rows[i * n + 1], a.rows[i * n + 2]));
   }
-  std::printf("max |p_current - (p_still + v_c t)| = %.3g m\n", worst);
-  EXPECT_LT(worst, 1e-6);
-  EXPECT_GT(travelled, 50.0);  // the glider did glide
+  g.water_track_m = (a.water_track_ned - b.water_track_ned).norm();
+  return g;
+}
+
+TEST(Invariants, UniformCurrentAddsCurrentTimesTimeToTheTrack) {
+  // Galilean invariance: the same yo-yo in still water and in a uniform current; the track
+  // over ground in the current is the still-water track plus v_c t. The two runs integrate
+  // different variables (nu over ground differs by R^T v_c), so they differ by the RK4
+  // truncation error: the gap must vanish as h^4 (a modelling error would not), and be
+  // below 1e-6 m at h = 0.0625 s. (Measured: 3.2e-5, 1.8e-6, 1.1e-7, 6.8e-9 m at h = 0.25,
+  // 0.125, 0.0625, 0.03125 s: x16 per halving.)
+  const Vector3 vc(0.25, -0.4, 0.0);
+  const GalileanGap coarse = galilean_gap(vc, 0.125), fine = galilean_gap(vc, 0.0625);
+  std::printf("max |p_current - (p_still + v_c t)| = %.3g m at h = 0.125 s, %.3g m at 0.0625 s\n",
+              coarse.worst_m, fine.worst_m);
+  EXPECT_LT(fine.worst_m, 1e-6);
+  EXPECT_GT(coarse.worst_m / fine.worst_m, 12.0);  // fourth order: 16
+  EXPECT_GT(fine.travelled_m, 50.0);               // the glider did glide
   // And the track through the water is the same in both runs.
-  EXPECT_LT((a.water_track_ned - b.water_track_ned).norm(), 1e-6);
+  EXPECT_LT(fine.water_track_m, 1e-6);
 }
 
 TEST(Integrators, Dopri5AgreesWithRk4) {
