@@ -3,7 +3,7 @@ PRESET ?= release
 BUILD  := build/$(PRESET)
 JOBS   ?= $(shell nproc)
 
-.PHONY: all deps configure build demo test test-asan bench format clean
+.PHONY: all deps configure build demo test test-asan bench format format-check clean
 
 all: build
 
@@ -31,6 +31,9 @@ bench: build
 
 format:
 	@find src apps tests bench python -name '*.cpp' -o -name '*.hpp' | xargs clang-format -i
+
+format-check:
+	@find src apps tests bench python -name '*.cpp' -o -name '*.hpp' | xargs clang-format --dry-run -Werror
 
 clean:
 	rm -rf build out

@@ -20,9 +20,8 @@ const io::SimRun& default_run() {
   return r;
 }
 
-/// slocum-like (lift-drag) in east-sea-summer, 10-200 m at 26 deg: the whole-run benchmarks fly
-/// it, because east-sea-60kg with its Prestero estimate leaves the pitch envelope in its first
-/// climb (docs/performance.md).
+/// slocum-like (lift-drag) in east-sea-summer, 10-200 m at 26 deg: the whole-run benchmarks also
+/// fly it, for the other hydrodynamic model.
 const io::SimRun& slocum_run() {
   static const io::SimRun r = [] {
     io::SimRun run = io::read_sim_run(io::load_run_text(
@@ -35,7 +34,14 @@ const io::SimRun& slocum_run() {
   return r;
 }
 
-/// A state in mid-dive, after 300 s of the default run.
+/// Benchmark argument 0: the default run (east-sea-60kg, prestero); 1: slocum-like (lift-drag).
+const sim::Model& model_for(benchmark::State& st) {
+  const bool slocum = st.range(0) == 1;
+  st.SetLabel(slocum ? "slocum-like" : "east-sea-60kg");
+  return slocum ? slocum_run().model : default_run().model;
+}
+
+/// A state in mid-dive, after 300 s of the run.
 sim::Data mid_dive(const sim::Model& m) {
   sim::Data d;
   sim::init(m, d);
@@ -45,7 +51,7 @@ sim::Data mid_dive(const sim::Model& m) {
 }
 
 void BM_Rhs(benchmark::State& st) {
-  const sim::Model& m = default_run().model;
+  const sim::Model& m = model_for(st);
   sim::Data d = mid_dive(m);
   const dynamics::Inputs u = sim::inputs_at(m, d, d.t_s);
   dynamics::StateVector xdot;
@@ -55,10 +61,10 @@ void BM_Rhs(benchmark::State& st) {
     benchmark::ClobberMemory();
   }
 }
-BENCHMARK(BM_Rhs);
+BENCHMARK(BM_Rhs)->Arg(0)->Arg(1);
 
 void BM_Rk4Step(benchmark::State& st) {
-  const sim::Model& m = default_run().model;
+  const sim::Model& m = model_for(st);
   sim::Data d = mid_dive(m);
   const dynamics::StateVector x0 = d.x;
   auto f = [&m, &d](double t, const dynamics::StateVector& x, dynamics::StateVector& xdot) {
@@ -70,10 +76,10 @@ void BM_Rk4Step(benchmark::State& st) {
     benchmark::DoNotOptimize(d.x.data());
   }
 }
-BENCHMARK(BM_Rk4Step);
+BENCHMARK(BM_Rk4Step)->Arg(0)->Arg(1);
 
 void BM_YoyoCycle(benchmark::State& st) {
-  sim::Model m = slocum_run().model;
+  sim::Model m = model_for(st);
   m.control.yoyo.cycles = 1;
   for (auto _ : st) {
     sim::Data d;
@@ -83,20 +89,23 @@ void BM_YoyoCycle(benchmark::State& st) {
     st.counters["cycles"] = static_cast<double>(d.cycles.size());
   }
 }
-BENCHMARK(BM_YoyoCycle)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_YoyoCycle)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 void BM_Mission30Days(benchmark::State& st) {
-  sim::Model m = slocum_run().model;
+  sim::Model m = model_for(st);
   m.control.yoyo.cycles = 0;  // unlimited
   m.settings.duration_s = 30 * 86400.0;
+  // The whole 30 days: east-sea-60kg's battery lasts 25.5 days, so give it twice the pack.
+  m.actuators.battery.capacity_j *= 2;
   for (auto _ : st) {
     sim::Data d;
     sim::run(m, d);
     benchmark::DoNotOptimize(d.x.data());
     st.counters["cycles"] = static_cast<double>(d.cycles.size());
     st.counters["steps"] = static_cast<double>(d.steps);
+    st.counters["sim_days"] = d.t_s / 86400.0;
   }
 }
-BENCHMARK(BM_Mission30Days)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_Mission30Days)->Arg(0)->Arg(1)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace

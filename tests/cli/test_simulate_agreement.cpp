@@ -33,11 +33,11 @@ struct Flight {
 };
 
 Flight fly_uniform(const char* run_text, const char* deadband_set) {
-  Flight f{io::read_sim_run(io::load_run_text(
-               run_text, "<test>",
-               {"vehicle.hull.compressibility_per_dbar=0", "vehicle.hull.thermal_expansion_per_c=0",
-                deadband_set})),
-           {}};
+  Flight f{
+      io::read_sim_run(io::load_run_text(run_text, "<test>",
+                                         {"vehicle.hull.compressibility_per_dbar=0",
+                                          "vehicle.hull.thermal_expansion_per_c=0", deadband_set})),
+      {}};
   // Water of exactly the vehicle's mean density, so that the engine's +/- range gives equal and
   // opposite net masses in the dive and the climb (a mirror needs a neutral vehicle).
   ocean::WaterProperties w = f.run.model.ocean->water_at(100.0);
@@ -120,8 +120,8 @@ void check_deadband(const char* run_text, double target_deg, const char* label) 
     worst = std::max(worst, std::abs(std::abs(x[cp]) - target_deg));
     ++count;
   }
-  std::printf("%s with a 1 deg deadband: worst |pitch| error %.3f deg over %d rows\n", label,
-              worst, count);
+  std::printf("%s with a 1 deg deadband: worst |pitch| error %.3f deg over %d rows\n", label, worst,
+              count);
   ASSERT_GT(count, 20);
   EXPECT_LE(worst, 1.0 + 1e-3);  // the band, plus the drift of one controller tick
 }

@@ -1,6 +1,7 @@
 // Tests of the dynamics stages (mirrors src/glidekit/dynamics/*.cpp).
 #include <gtest/gtest.h>
 
+#include <Eigen/Cholesky>
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
@@ -159,7 +160,7 @@ TEST(MassMatrix, SymmetricPositiveDefiniteAndCoriolisDoesNoWork) {
     StateVector xdot;
     rhs(f.m, f.d, 0.0, x, u, xdot);
     EXPECT_LT((f.d.M - f.d.M.transpose()).norm(), 1e-12);
-    EXPECT_EQ(f.d.llt.info(), Eigen::Success);
+    EXPECT_EQ(Eigen::LLT<Matrix6>(f.d.M).info(), Eigen::Success);
     // nu^T C(nu) nu = 0 for both Coriolis terms (Fossen 2021, Property 3.2 / 6.2): no work.
     const double scale = f.d.nu_r.squaredNorm() * f.d.M.norm();
     EXPECT_NEAR(f.d.nu_r.dot(f.d.C_RB_nu_r), 0.0, 1e-12 * scale);
@@ -253,6 +254,33 @@ TEST(WaterTableTest, InterpolatesLinearlyAndHoldsOutside) {
 TEST(ModelTest, RejectsMissingParts) {
   Model m;
   EXPECT_THROW(m.finalize(), InputError);
+}
+
+/// An added-mass matrix that takes more than the body's 60 kg out of surge: M is indefinite.
+class NegativeSurgeAddedMass : public testing::AddedMassOnly {
+ public:
+  Matrix6 added_mass(double rho) const override {
+    Matrix6 M = AddedMassOnly::added_mass(rho);
+    M(0, 0) = -80.0 * rho / 1025.0;
+    return M;
+  }
+};
+
+TEST(ModelTest, RejectsAMassMatrixThatIsNotPositiveDefinite) {
+  const vehicle::Vehicle v = testing::test_vehicle();
+  const NegativeSurgeAddedMass bad;
+  Model m;
+  m.vehicle = &v;
+  m.hydro = &bad;
+  try {
+    m.finalize();
+    FAIL() << "finalize accepted an indefinite mass matrix";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("not positive definite"), std::string::npos) << e.what();
+  }
+  const testing::AddedMassOnly good;
+  m.hydro = &good;
+  EXPECT_NO_THROW(m.finalize());
 }
 
 }  // namespace

@@ -3,8 +3,6 @@
 // writes each field; each field names its symbol in Fossen (2021).
 #pragma once
 
-#include <Eigen/Cholesky>
-
 #include "glidekit/core/types.hpp"
 #include "glidekit/dynamics/state.hpp"
 #include "glidekit/ocean/profile.hpp"
@@ -50,7 +48,6 @@ struct Data {
   Vector6 tau = Vector6::Zero();         // sum of the right-hand-side forces
 
   // acceleration: M nu_r_dot = tau - C_RB nu_r - C_A nu_r - g(eta) (eq. 10.12 form)
-  Eigen::LLT<Matrix6> llt{Matrix6::Identity()};  // factorization of M (fixed size, no heap)
   Vector6 nu_r_dot = Vector6::Zero();
   Vector6 nu_c_dot = Vector6::Zero();  // [-omega x v_c^b; 0] (current constant in NED)
   Vector6 nu_dot = Vector6::Zero();    // nu_r_dot + nu_c_dot

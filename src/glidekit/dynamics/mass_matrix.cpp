@@ -1,4 +1,5 @@
 // Mass stage: rigid-body mass matrix with the moving mass where it is, and the added mass.
+#include <Eigen/Cholesky>
 #include <Eigen/Geometry>
 
 #include "glidekit/core/error.hpp"
@@ -27,6 +28,23 @@ void Model::finalize() {
   if (vehicle->thruster) {
     thruster_axis = vehicle->thruster->axis.normalized();
     thruster_r_m = vehicle->thruster->r_m;
+  }
+  // acceleration() solves with M by block elimination, which needs M positive definite: check
+  // it once here at both ends of the moving mass's travel, in fresh and in dense water.
+  const vehicle::MovingMass& mm = vehicle->moving_mass;
+  for (const double x : {mm.x_min_m, mm.x_max_m}) {
+    for (const double rho : {1000.0, 1060.0}) {
+      Data d;
+      d.water.density_kg_m3 = rho;
+      Inputs u;
+      u.moving_mass_x_m = x;
+      mass_matrix(*this, d, u);
+      if (Eigen::LLT<Matrix6>(d.M).info() != Eigen::Success)
+        throw InputError("dynamics model: the mass matrix M_RB + M_A of vehicle '" + vehicle->name +
+                         "' with hydrodynamic model '" + std::string(hydro->name()) +
+                         "' is not positive definite (check the masses, inertias and added "
+                         "masses).");
+    }
   }
 }
 

@@ -1,5 +1,5 @@
 // Acceleration stage and the whole right-hand side.
-#include <Eigen/Geometry>
+#include <Eigen/LU>
 
 #include "glidekit/dynamics/dynamics.hpp"
 
@@ -7,9 +7,21 @@ namespace glidekit::dynamics {
 
 void acceleration(const Model& /*m*/, Data& d) noexcept {
   // M nu_r_dot = tau - C_RB(nu_r) nu_r - C_A(nu_r) nu_r - g(eta)   (Fossen 2021, eq. 10.12
-  // form; D(nu_r) nu_r is inside tau_hydro). M is symmetric positive definite: Cholesky.
-  d.llt.compute(d.M);
-  d.nu_r_dot = d.llt.solve(d.tau - d.C_RB_nu_r - d.C_A_nu_r - d.g_eta);
+  // form; D(nu_r) nu_r is inside tau_hydro).
+  const Vector6 b = d.tau - d.C_RB_nu_r - d.C_A_nu_r - d.g_eta;
+  // M = [A B; B^T D] is symmetric positive definite (M_RB, eq. 3.44, plus M_A), so A and the
+  // Schur complement S = D - B^T A^-1 B are too; block elimination (Golub & Van Loan 2013,
+  // "Matrix Computations", sec. 3.2.11 / 4.2) with Eigen's closed-form 3x3 inverses costs a
+  // third of a 6x6 Cholesky. A non-definite M (a bad model) shows as a non-finite result,
+  // which stops the run (sim/simulator).
+  const Matrix3 A = d.M.topLeftCorner<3, 3>(), B = d.M.topRightCorner<3, 3>();
+  const Matrix3 A_inv = A.inverse();
+  const Matrix3 A_inv_B = A_inv * B;
+  const Matrix3 S = d.M.bottomRightCorner<3, 3>() - B.transpose() * A_inv_B;
+  const Vector3 y = A_inv * b.head<3>();
+  const Vector3 omega_dot = S.inverse() * (b.tail<3>() - B.transpose() * y);
+  d.nu_r_dot.head<3>() = y - A_inv_B * omega_dot;
+  d.nu_r_dot.tail<3>() = omega_dot;
   // nu_c_dot for a current constant in NED: d/dt (R^T v_c^n) = -omega x (R^T v_c^n) (eq. 10.5).
   d.nu_c_dot.head<3>() = -d.nu.tail<3>().cross(d.nu_c.head<3>());
   d.nu_c_dot.tail<3>().setZero();

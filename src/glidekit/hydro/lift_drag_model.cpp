@@ -22,11 +22,15 @@ Vector6 LiftDragModel::forces(const Vector6& nu_r, double rho_kg_m3,
   Vector6 tau = Vector6::Zero();
   if (!(V2 > 0.0)) return tau;
   const double V = std::sqrt(V2);
-  // Angles of attack and sideslip (Graver 2005, ch. 2).
+  // Angles of attack and sideslip (Graver 2005, ch. 2): alpha = atan2(w, u),
+  // beta = asin(v / V) = atan2(v, h) with h = |(u, w)|; their sines and cosines are the
+  // velocity's direction cosines (no trigonometric calls): cos alpha = u/h, sin alpha = w/h,
+  // cos beta = h/V, sin beta = v/V.
+  const double h = std::hypot(v(0), v(2));
   const double alpha = std::atan2(v(2), v(0));
-  const double beta = std::asin(std::clamp(v(1) / V, -1.0, 1.0));
-  const double ca = std::cos(alpha), sa = std::sin(alpha);
-  const double cb = std::cos(beta), sb = std::sin(beta);
+  const double beta = std::atan2(v(1), h);
+  const double ca = h > 0 ? v(0) / h : 1.0, sa = h > 0 ? v(2) / h : 0.0;
+  const double cb = h / V, sb = v(1) / V;
   // Wind-frame forces and moments (Leonard & Graver 2001, sec. II).
   const double L = (p_.K_L0 + p_.K_L * alpha) * V2;
   const double D = (p_.K_D0 + p_.K_D * alpha * alpha) * V2;

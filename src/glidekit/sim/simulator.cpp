@@ -116,7 +116,8 @@ bool end(Data& d, std::string reason, bool failed) {
 namespace {
 
 /// Pitch feed-forward per phase: the steady-glide moving-mass trim at the target pitch.
-control::TrimFeedForward steady_trim(const vehicle::Vehicle& v, const std::shared_ptr<const hydro::HydroModel>& h,
+control::TrimFeedForward steady_trim(const vehicle::Vehicle& v,
+                                     const std::shared_ptr<const hydro::HydroModel>& h,
                                      const dynamics::WaterTable& water,
                                      const control::YoyoParams& y) {
   // The steady glide (analysis/steady_glide, Graver 2005 sec. 4.3) at the target pitch with
