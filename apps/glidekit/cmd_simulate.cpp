@@ -35,7 +35,8 @@ int simulate(const Options& o) {
   if (o.duration_s > 0) ov.duration_s = o.duration_s;
   if (!o.out.empty()) ov.out_dir = o.out;
   const bool progress = ::isatty(STDERR_FILENO) != 0;
-  auto last = std::chrono::steady_clock::now();
+  // The first report is printed at once (so even a short run shows it), then every 0.5 s.
+  auto last = std::chrono::steady_clock::now() - std::chrono::seconds(1);
   study::Progress show;
   if (progress)
     show = [&last](const sim::Data& d) {

@@ -7,7 +7,8 @@
 // in that sense: inside the band it holds whatever moving-mass command it had on entering,
 // and the way into the band differs between a dive (out of a surface inflection) and a climb
 // (out of a deep one). So the mirror and steady checks fly with deadband_deg 0, and a second
-// test checks what the deadband does promise: |pitch - target| within the band.
+// test checks what the deadband does promise, |pitch - target| within the band, and that an
+// inflection reaches its new pitch without a large overshoot.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -103,27 +104,32 @@ void check_agreement_and_mirror(const char* run_text, const char* label) {
   EXPECT_NEAR(p_climb / p_dive, 1.0, 0.01);
 }
 
-/// With the default 1 deg deadband: in the middle of every glide the pitch is held within the
-/// band of its target (and not just anywhere: the band is the controller's whole promise).
-void check_deadband(const char* run_text, double target_deg, const char* label) {
+/// With the default pitch control (1 deg deadband, 5 deg capture): in the middle of every glide
+/// the pitch is held within the band of its target (the band is the controller's whole
+/// promise), and after an inflection the new pitch is reached without a large overshoot.
+void check_pitch_control(const char* run_text, double target_deg, const char* label) {
   const Flight f = fly_uniform(run_text, "mission.pitch_control.deadband_deg=1");
   const sim::Data& d = f.data;
   ASSERT_FALSE(d.failed) << d.end_reason;
   const std::size_t n = d.columns.size();
   const std::size_t cz = col(d, "depth_m"), cp = col(d, "pitch_deg"), cph = col(d, "phase"),
                     cc = col(d, "cycles_completed");
-  double worst = 0;
+  double worst = 0, overshoot = 0;
   int count = 0;
   for (std::size_t i = 0; i + n <= d.rows.size(); i += n) {
     const double* x = &d.rows[i];
+    if (x[cph] <= 1 && x[cc] >= 1) overshoot = std::max(overshoot, std::abs(x[cp]) - target_deg);
     if (!mid_glide(x, cc, cph, cz)) continue;
     worst = std::max(worst, std::abs(std::abs(x[cp]) - target_deg));
     ++count;
   }
-  std::printf("%s with a 1 deg deadband: worst |pitch| error %.3f deg over %d rows\n", label, worst,
-              count);
+  std::printf("%s: worst mid-glide |pitch| error %.3f deg over %d rows; overshoot %.2f deg\n",
+              label, worst, count, overshoot);
   ASSERT_GT(count, 20);
   EXPECT_LE(worst, 1.0 + 1e-3);  // the band, plus the drift of one controller tick
+  // Without the capture the PI wound up on the inflection's 2 x target step and overshot by
+  // 7 deg (east-sea-60kg) and 21-23 deg (slocum-like).
+  EXPECT_LT(overshoot, 3.0);
 }
 
 TEST(SimulateAgreement, EastSeaAgreesWithSteadyGlideAndDiveMirrorsClimb) {
@@ -134,9 +140,9 @@ TEST(SimulateAgreement, SlocumLikeAgreesWithSteadyGlideAndDiveMirrorsClimb) {
   check_agreement_and_mirror(kSlocum, "slocum-like (lift-drag)");
 }
 
-TEST(SimulateAgreement, DeadbandHoldsPitchWithinTheBand) {
-  check_deadband(kEastSea, 35, "east-sea-60kg");
-  check_deadband(kSlocum, 26, "slocum-like");
+TEST(SimulateAgreement, PitchHeldWithinTheDeadbandAndInflectionsDoNotOvershoot) {
+  check_pitch_control(kEastSea, 35, "east-sea-60kg");
+  check_pitch_control(kSlocum, 26, "slocum-like");
 }
 
 }  // namespace

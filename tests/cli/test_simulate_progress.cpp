@@ -13,8 +13,9 @@
 namespace glidekit {
 namespace {
 
-// Four days of yo-yos: a couple of seconds of CPU, long enough for the 0.5 s progress interval.
-const char* kLongRun = "simulate --duration-s 345600 --set mission.yoyo.cycles=0";
+// Two cycles of the default run: the first progress report is printed at once, later ones
+// every 0.5 s.
+const char* kRun = "simulate --cycles 2";
 
 struct PtyResult {
   int exit_code = -1;
@@ -50,7 +51,7 @@ PtyResult run_on_terminal(const char* args) {
 }
 
 TEST(SimulateProgress, ShownOnATerminal) {
-  const PtyResult r = run_on_terminal(kLongRun);
+  const PtyResult r = run_on_terminal(kRun);
   ASSERT_EQ(r.exit_code, 0) << r.terminal;
   EXPECT_NE(r.terminal.find("\rsimulate: t = "), std::string::npos) << r.terminal;
   EXPECT_NE(r.terminal.find(" cycles"), std::string::npos);
@@ -61,7 +62,7 @@ TEST(SimulateProgress, ShownOnATerminal) {
 }
 
 TEST(SimulateProgress, NotShownOnAPipe) {
-  const testing::CliResult r = testing::run_glidekit(kLongRun);
+  const testing::CliResult r = testing::run_glidekit(kRun);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.err.find("simulate: t ="), std::string::npos) << r.err;
   EXPECT_EQ(r.out.find("simulate: t ="), std::string::npos);

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "glidekit/actuators/moving_mass.hpp"
@@ -97,6 +98,73 @@ TEST(Pitch, AntiWindupAtTheTravelLimit) {
   // The target becomes reachable: the command leaves the limit at once.
   const double x_after = update(p, s, plant.theta + 5 * kDegToRad, plant.theta, 0.0, 2000);
   EXPECT_LT(x_after, p.x_max_m);
+}
+
+TEST(Pitch, CaptureHoldsTheIntegratorUntilNearTheNewTarget) {
+  // An inflection: the glider at +35 deg is told -35 deg. Until the pitch first comes within
+  // capture_deg (5) of the target the command is x_ff - Kp e and the integrator stays at rest
+  // (a PI integrating the whole 70 deg step winds up and overshoots the new pitch); then the
+  // PI works as usual.
+  const PitchParams p = default_pitch();
+  EXPECT_NEAR(p.capture_rad, 5 * kDegToRad, 1e-15);
+  EXPECT_DOUBLE_EQ(p.capture_timeout_s, 120.0);
+  PitchPlant plant;
+  plant.theta = 35 * kDegToRad;
+  PitchState s;
+  const double target = -35 * kDegToRad;
+  const double ff = -target / plant.k_rad_per_m;
+  double worst_overshoot = 0;
+  bool captured_seen = false;
+  for (int t = 0; t < 300; ++t) {
+    const double e = target - plant.theta;
+    const double x = update(p, s, target, plant.theta, ff, t);
+    if (!s.captured) {
+      EXPECT_GT(std::abs(e), p.capture_rad) << t;
+      EXPECT_DOUBLE_EQ(s.integral_rad_s, 0.0) << t;
+      EXPECT_NEAR(x, std::clamp(ff - p.kp_m_per_rad * e, p.x_min_m, p.x_max_m), 1e-15) << t;
+    } else {
+      captured_seen = true;
+    }
+    for (int i = 0; i < 10; ++i) plant.step(x, 0.1);
+    worst_overshoot = std::max(worst_overshoot, target - plant.theta);
+  }
+  EXPECT_TRUE(captured_seen);
+  EXPECT_NE(s.integral_rad_s, 0.0);  // the PI took over and found the plant's offset
+  EXPECT_LT(std::abs(plant.theta - target), 1.2 * p.deadband_rad);
+  EXPECT_LT(worst_overshoot, 3 * kDegToRad);
+  // Without capture the same step overshoots more (the integral of the 70 deg step).
+  PitchParams no_capture = p;
+  no_capture.capture_rad = 0;
+  PitchPlant plant2;
+  plant2.theta = 35 * kDegToRad;
+  PitchState s2;
+  double overshoot2 = 0;
+  for (int t = 0; t < 300; ++t) {
+    const double x = update(no_capture, s2, target, plant2.theta, ff, t);
+    for (int i = 0; i < 10; ++i) plant2.step(x, 0.1);
+    overshoot2 = std::max(overshoot2, target - plant2.theta);
+  }
+  EXPECT_GT(overshoot2, 2 * worst_overshoot);
+}
+
+TEST(Pitch, CaptureGivesUpAfterItsTimeout) {
+  // A feed-forward so wrong that P alone never brings the pitch within the capture band: the
+  // integrator starts at capture_timeout_s and the pitch reaches its target anyway.
+  const PitchParams p = default_pitch();
+  PitchPlant plant;
+  plant.x0_m = 0.03;  // 3 cm of neutral offset the feed-forward does not know
+  PitchState s;
+  const double target = -20 * kDegToRad;
+  const double ff = -target / plant.k_rad_per_m;
+  for (int t = 0; t < 1200; ++t) {
+    const double x = update(p, s, target, plant.theta, ff, t);
+    if (t < 119) {
+      EXPECT_FALSE(s.captured) << t;
+    }
+    for (int i = 0; i < 10; ++i) plant.step(x, 0.1);
+  }
+  EXPECT_TRUE(s.captured);
+  EXPECT_LT(std::abs(plant.theta - target), 1.2 * p.deadband_rad);
 }
 
 TEST(Heading, WrapAngles) {

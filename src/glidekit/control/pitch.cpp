@@ -15,6 +15,8 @@ namespace {
 constexpr double kKpMPerDeg = 1.0e-3;
 constexpr double kKiMPerDegS = 1.0e-4;
 constexpr double kDeadbandDeg = 1.0;
+constexpr double kCaptureDeg = 5.0;
+constexpr double kCaptureTimeoutS = 120.0;
 }  // namespace
 
 PitchParams read_pitch(cfg::Reader& r, double x_min_m, double x_max_m) {
@@ -22,6 +24,8 @@ PitchParams read_pitch(cfg::Reader& r, double x_min_m, double x_max_m) {
   p.kp_m_per_rad = r.number_or("kp_m_per_deg", kKpMPerDeg, cfg::nonnegative()) * kRadToDeg;
   p.ki_m_per_rad_s = r.number_or("ki_m_per_deg_s", kKiMPerDegS, cfg::nonnegative()) * kRadToDeg;
   p.deadband_rad = r.number_or("deadband_deg", kDeadbandDeg, cfg::range(0, 45)) * kDegToRad;
+  p.capture_rad = r.number_or("capture_deg", kCaptureDeg, cfg::range(0, 90)) * kDegToRad;
+  p.capture_timeout_s = r.number_or("capture_timeout_s", kCaptureTimeoutS, cfg::nonnegative());
   p.x_min_m = x_min_m;
   p.x_max_m = x_max_m;
   return p;
@@ -29,9 +33,19 @@ PitchParams read_pitch(cfg::Reader& r, double x_min_m, double x_max_m) {
 
 double update(const PitchParams& p, PitchState& s, double pitch_target_rad, double pitch_rad,
               double feed_forward_m, double t_s) noexcept {
+  if (!s.started) s.start_t_s = t_s;
   const double dt = s.started ? std::max(0.0, t_s - s.last_t_s) : 0.0;
   const double e = pitch_target_rad - pitch_rad;
   s.last_t_s = t_s;
+  if (!s.captured && p.capture_rad > 0 && std::abs(e) > p.capture_rad &&
+      t_s - s.start_t_s < p.capture_timeout_s) {
+    // Not yet captured: feed-forward and proportional action, the integrator at rest.
+    const double x = std::clamp(feed_forward_m - p.kp_m_per_rad * e, p.x_min_m, p.x_max_m);
+    s.started = true;
+    s.last_command_m = x;
+    return x;
+  }
+  s.captured = true;
   if (s.started && std::abs(e) <= p.deadband_rad) {
     // Inside the deadband: hold the previous command, freeze the integrator.
     return s.last_command_m;

@@ -1,5 +1,12 @@
 // Pitch controller: moving-mass position = steady-glide trim (feed-forward) + PI on pitch error.
 //
+// Capture: after a (re)start (each inflection) the command is the feed-forward alone until
+// the pitch first comes within capture_deg of the new target (or capture_timeout_s has
+// passed); the PI then takes over. A PI acting on the whole 2x35 deg step of an inflection
+// kicks the mass far past its trim (Kp e) and the glider overshoots its new pitch by 10-20
+// deg; moving the mass to the trim and servoing once near the target is what gliders do
+// (the Slocum moves its battery to the position for the commanded pitch, then servos).
+//
 //   e = theta_target - theta;  x = x_ff - (Kp e + Ki integral(e) dt)
 // (moving the mass aft, x decreasing, raises the nose, so positive gains enter with a minus).
 // Inside the deadband (|e| <= deadband) the previous command is held and the integrator is
@@ -17,18 +24,23 @@ struct PitchParams {
   double kp_m_per_rad = 0;    // proportional gain
   double ki_m_per_rad_s = 0;  // integral gain
   double deadband_rad = 0;
+  double capture_rad = 0;           // feed-forward only until |e| first falls within this (0: off)
+  double capture_timeout_s = 0;     // ... or until this long after the (re)start
   double x_min_m = 0, x_max_m = 0;  // moving-mass travel limits
 };
 
 /// Keys (mission.pitch_control): kp_m_per_deg (0.001), ki_m_per_deg_s (0.0001),
-/// deadband_deg (1). Limits from the vehicle's moving mass.
+/// deadband_deg (1), capture_deg (5), capture_timeout_s (120). Limits from the vehicle's moving
+/// mass.
 PitchParams read_pitch(cfg::Reader& r, double x_min_m, double x_max_m);
 
 struct PitchState {
   double integral_rad_s = 0;  // integral of e
   double last_t_s = 0;
+  double start_t_s = 0;  // time of the first update since the (re)start
   double last_command_m = 0;
   bool started = false;
+  bool captured = false;  // |e| has been within capture_rad since the (re)start
 };
 
 /// (params, state, target, measured pitch, feed-forward, t) => moving-mass position [m].
