@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -138,6 +139,29 @@ TEST_F(PaperCli, WritesTheTableAndTheFiguresData) {
   EXPECT_EQ(written["rows"], doc()["rows"]);
   const std::string md = testing::slurp(*dir_ / "paper.md");
   EXPECT_NE(md.find("| fig16.energy_per_cycle |"), std::string::npos);
+}
+
+// docs/paper-reproduction.md shows the table as `glidekit paper` prints it on this tree; it must
+// not drift from the code (the prose below it discusses these numbers).
+TEST_F(PaperCli, DocsTableIsTheCurrentOutput) {
+  ASSERT_EQ(result_->exit_code, 0) << result_->err;
+  const std::string md = testing::slurp(*dir_ / "paper.md");
+  std::string table;
+  for (std::size_t at = 0; at < md.size();) {
+    const std::size_t end = std::min(md.find('\n', at), md.size());
+    if (md.compare(at, 1, "|") == 0) table += md.substr(at, end - at) + "\n";
+    at = end + 1;
+  }
+  ASSERT_FALSE(table.empty()) << md;
+  const fs::path doc =
+      fs::path(GLIDEKIT_SOURCE_DATA_DIR).parent_path() / "docs" / "paper-reproduction.md";
+  const std::string text = testing::slurp(doc);
+  const std::string begin = "<!-- BEGIN paper.md -->\n", end = "<!-- END paper.md -->";
+  const std::size_t a = text.find(begin), b = text.find(end);
+  ASSERT_NE(a, std::string::npos) << doc;
+  ASSERT_NE(b, std::string::npos) << doc;
+  EXPECT_EQ(text.substr(a + begin.size(), b - a - begin.size()), table)
+      << "docs/paper-reproduction.md is out of date: run scripts/gen-paper-table";
 }
 
 }  // namespace
