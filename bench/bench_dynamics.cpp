@@ -95,7 +95,7 @@ void BM_Mission30Days(benchmark::State& st) {
   sim::Model m = model_for(st);
   m.control.yoyo.cycles = 0;  // unlimited
   m.settings.duration_s = 30 * 86400.0;
-  // The whole 30 days: east-sea-60kg's battery lasts 25.5 days, so give it twice the pack.
+  // The whole 30 days: east-sea-60kg's battery lasts 28 days, so give it twice the pack.
   m.actuators.battery.capacity_j *= 2;
   for (auto _ : st) {
     sim::Data d;

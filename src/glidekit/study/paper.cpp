@@ -447,7 +447,8 @@ PaperResult reproduce_paper(const PaperOptions& o) {
             fail);
     row("fig18.speed_made_good_glide_1kn", "speed made good, glide only, 1.0 kn head current", "kn",
         std::nullopt, if_ok(glide1, glide1.speed_made_good_m_s / kKnot),
-        "not given; negative: pushed back (the paper: currents above 0.8 kn defeat a Slocum)");
+        "not given; a negative value means pushed back (the paper: currents above 0.8 kn "
+        "defeat a Slocum)");
     row("fig18.speed_made_good_thruster_1kn",
         "speed made good, thruster at 1 V, 1.0 kn head current", "kn", std::nullopt,
         if_ok(thr1, thr1.speed_made_good_m_s / kKnot), "not given" + fail);
