@@ -134,6 +134,26 @@ TEST(SimulateCli, LeavingTheEnvelopeExitsOneWithTheReason) {
   std::filesystem::remove(run);
 }
 
+TEST(SimulateCli, BroachingExplainsTheInflectionAndSuggestsAFix) {
+  // slocum-like at 35 deg with its full stroke in the winter sea cannot turn within the 10 m
+  // above its shallow inflection: the reason says where and how fast it inflected, and the
+  // CLI says what to change.
+  const auto run = write_temp("glidekit-broach",
+                              "vehicle: {builtin: slocum-like}\nocean: {builtin: east-sea-winter}\n"
+                              "mission: {yoyo: {cycles: 3}}\n");
+  const auto r = testing::run_glidekit("simulate '" + run.string() + "'");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("broached the surface while diving"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("after inflecting at 9."), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("while rising at 0."), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("try a deeper mission.yoyo.climb_depth_m"), std::string::npos) << r.err;
+  // From 30 m the same glider flies.
+  const auto ok = testing::run_glidekit("simulate '" + run.string() +
+                                        "' --set mission.yoyo.climb_depth_m=30 --json");
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+  std::filesystem::remove(run);
+}
+
 TEST(SimulateCli, BadRunFileExitsTwo) {
   const auto run =
       write_temp("glidekit-bad", std::string(kSlocumRun) + "simulation: {step_s: -1}\n");
