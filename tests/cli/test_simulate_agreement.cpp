@@ -15,6 +15,7 @@
 #include <cmath>
 
 #include "glidekit/analysis/steady_glide.hpp"
+#include "glidekit/dynamics/dynamics.hpp"
 #include "glidekit/io/run_file.hpp"
 #include "glidekit/io/sim_config.hpp"
 #include "glidekit/sim/simulator.hpp"
@@ -130,6 +131,31 @@ void check_pitch_control(const char* run_text, double target_deg, const char* la
   // Without the capture the PI wound up on the inflection's 2 x target step and overshot by
   // 7 deg (east-sea-60kg) and 21-23 deg (slocum-like).
   EXPECT_LT(overshoot, 3.0);
+}
+
+TEST(SimulateAgreement, PitchTrimComesFromTheWaterTheRunFliesIn) {
+  // sim::Model::finalize sets the feed-forward from the steady glide in its own water table,
+  // so replacing the water (as these tests and the Python module do) re-trims the glider.
+  io::SimRun r = io::read_sim_run(io::load_run_text(kSlocum, "<test>"));
+  const control::TrimFeedForward ocean_trim = r.model.control.trim;
+  ocean::WaterProperties w = r.model.ocean->water_at(105.0);
+  w.density_kg_m3 += 2.0;  // denser than the profile anywhere in the band
+  r.model.water_override = dynamics::WaterTable::uniform(w);
+  r.model.finalize();
+  const vehicle::Vehicle& v = *r.model.vehicle;
+  const auto& y = r.model.control.yoyo;
+  const analysis::SteadyGlide sg(v, r.model.hydro, w.density_kg_m3);
+  const double V_hull = dynamics::hull_volume(v, w.pressure_dbar, w.temperature_c);
+  const auto expected = [&](double dv, double theta) {
+    const analysis::GlideSolution s =
+        sg.from_net_mass_and_pitch(v.mass_kg() - w.density_kg_m3 * (V_hull + dv), theta);
+    EXPECT_TRUE(s.feasible && s.moving_mass_position_m) << s.reason;
+    return s.moving_mass_position_m.value_or(0.0);
+  };
+  EXPECT_NEAR(r.model.control.trim.dive_m, expected(-y.engine_volume_m3, -y.pitch_rad), 1e-12);
+  EXPECT_NEAR(r.model.control.trim.climb_m, expected(y.engine_volume_m3, y.pitch_rad), 1e-12);
+  // ... and it is not the trim of the configured ocean.
+  EXPECT_GT(std::abs(r.model.control.trim.dive_m - ocean_trim.dive_m), 1e-4);
 }
 
 TEST(SimulateAgreement, EastSeaAgreesWithSteadyGlideAndDiveMirrorsClimb) {

@@ -306,30 +306,27 @@ std::optional<double> Reader::optional_number(std::string_view key, const Num& c
   return to_number(*n, key, c);
 }
 
-std::int64_t Reader::integer(std::string_view key, std::int64_t lo, std::int64_t hi) {
-  const std::string expected = fmt::format("a whole number from {} to {}", lo, hi);
-  const Node* n = child(key, expected, "");
-  if (!n) missing(*this, key, expected);
+std::int64_t Reader::to_integer(const Node& n, std::string_view key, std::int64_t lo,
+                                std::int64_t hi, const std::string& expected) const {
   Num c;
   c.min = static_cast<double>(lo);
   c.max = static_cast<double>(hi);
   c.expected = expected;
-  const double v = to_number(*n, key, c);
-  if (v != std::floor(v)) fail_at(*n, key, fmt::format("expected {}, got {}", expected, n->text()));
+  const double v = to_number(n, key, c);
+  if (v != std::floor(v)) fail_at(n, key, fmt::format("expected {}, got {}", expected, n.text()));
   return static_cast<std::int64_t>(v);
+}
+std::int64_t Reader::integer(std::string_view key, std::int64_t lo, std::int64_t hi) {
+  const std::string expected = fmt::format("a whole number from {} to {}", lo, hi);
+  const Node* n = child(key, expected, "");
+  if (!n) missing(*this, key, expected);
+  return to_integer(*n, key, lo, hi, expected);
 }
 std::int64_t Reader::integer_or(std::string_view key, std::int64_t fallback, std::int64_t lo,
                                 std::int64_t hi) {
   const std::string expected = fmt::format("a whole number from {} to {}", lo, hi);
   const Node* n = child(key, expected, fmt::format("{}", fallback));
-  if (!n) return fallback;
-  Num c;
-  c.min = static_cast<double>(lo);
-  c.max = static_cast<double>(hi);
-  c.expected = expected;
-  const double v = to_number(*n, key, c);
-  if (v != std::floor(v)) fail_at(*n, key, fmt::format("expected {}, got {}", expected, n->text()));
-  return static_cast<std::int64_t>(v);
+  return n ? to_integer(*n, key, lo, hi, expected) : fallback;
 }
 
 namespace {

@@ -175,6 +175,8 @@ class Reader {
   const Node* child(std::string_view key, const std::string& expected,
                     const std::string& default_value);
   double to_number(const Node& n, std::string_view key, const Num& c) const;
+  std::int64_t to_integer(const Node& n, std::string_view key, std::int64_t lo, std::int64_t hi,
+                          const std::string& expected) const;
   [[noreturn]] void fail_at(const Node& n, std::string_view key, std::string_view message) const;
 
   const Node* node_;

@@ -18,6 +18,7 @@
 #include "glidekit/core/error.hpp"
 #include "glidekit/core/types.hpp"
 #include "glidekit/io/run_file.hpp"
+#include "glidekit/io/text.hpp"
 
 namespace glidekit::io {
 
@@ -33,12 +34,6 @@ std::string lower(std::string_view s) {
   return out;
 }
 
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
-  return s;
-}
-
 std::string join(const std::vector<std::string>& v, std::string_view sep = ", ") {
   std::string out;
   for (std::size_t i = 0; i < v.size(); ++i) {
@@ -46,16 +41,6 @@ std::string join(const std::vector<std::string>& v, std::string_view sep = ", ")
     out += v[i];
   }
   return out;
-}
-
-std::optional<double> to_double(std::string_view s) {
-  s = trim(s);
-  if (s.empty()) return std::nullopt;
-  if (s.front() == '+') s.remove_prefix(1);
-  double v = 0.0;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || end != s.data() + s.size()) return std::nullopt;
-  return v;
 }
 
 // Reads a run of digits as an integer; advances `s`. nullopt when there is no digit.

@@ -3,9 +3,7 @@
 
 #include <algorithm>
 #include <array>
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -19,19 +17,10 @@ namespace glidekit::io {
 
 namespace {
 
-bool to_double(std::string_view field, double& out) {
-  if (field.empty()) return false;
-  const std::string s(field);
-  char* end = nullptr;
-  errno = 0;
-  out = std::strtod(s.c_str(), &end);
-  return end == s.c_str() + s.size() && errno != ERANGE;
-}
-
 bool to_long(std::string_view field, long& out) {
-  double d = 0;
-  if (!to_double(field, d) || d != std::floor(d) || d < 0 || d > 1e12) return false;
-  out = static_cast<long>(d);
+  const auto d = to_double(field);
+  if (!d || *d != std::floor(*d) || *d < 0 || *d > 1e12) return false;
+  out = static_cast<long>(*d);
   return true;
 }
 
@@ -45,10 +34,9 @@ std::optional<double> parse_nmea_angle(std::string_view s) {
   s = trim(s.substr(0, s.size() - 1));
   const std::size_t sp = s.find(' ');
   if (sp == std::string_view::npos) return std::nullopt;
-  double deg = 0, min = 0;
-  if (!to_double(trim(s.substr(0, sp)), deg) || !to_double(trim(s.substr(sp + 1)), min))
-    return std::nullopt;
-  return sign * (deg + min / 60.0);
+  const auto deg = to_double(s.substr(0, sp)), min = to_double(s.substr(sp + 1));
+  if (!deg || !min) return std::nullopt;
+  return sign * (*deg + *min / 60.0);
 }
 
 // Value after '=' in a header line "# key = value" whose key matches.
@@ -145,9 +133,11 @@ CnvFile parse_cnv(std::string_view bytes, const std::string& source) {
                                        line_no, latin1_to_utf8(*v2)));
         nvalues_seen = true;
       } else if (auto v3 = header_value(body, "bad_flag")) {
-        if (!to_double(*v3, f.bad_flag))
+        const auto flag = to_double(*v3);
+        if (!flag)
           throw InputError(fmt::format("{}:{}: bad_flag: expected a number, found '{}'", source,
                                        line_no, latin1_to_utf8(*v3)));
+        f.bad_flag = *flag;
         f.has_bad_flag = true;
       } else if (body.substr(0, 5) == "name ") {
         // "# name N = code: description [unit]"
@@ -183,11 +173,11 @@ CnvFile parse_cnv(std::string_view bytes, const std::string& source) {
       if (j >= nq)
         throw InputError(
             fmt::format("{}:{}: expected {} values (nquan), found more", source, line_no, nq));
-      double v = 0;
-      if (!to_double(tok, v))
+      const auto v = to_double(tok);
+      if (!v)
         throw InputError(fmt::format("{}:{}: column {} ({}): expected a number, found '{}'", source,
                                      line_no, j, f.codes[j], latin1_to_utf8(tok)));
-      f.columns[j].push_back(v);
+      f.columns[j].push_back(*v);
       ++j;
       p = q;
     }

@@ -1,8 +1,6 @@
 // CSV profiles: a header naming columns with their units, '#' comment lines.
 #include <fmt/format.h>
 
-#include <cerrno>
-#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -24,16 +22,6 @@ std::vector<std::string_view> split(std::string_view line, char sep) {
     start = pos + 1;
   }
   return out;
-}
-
-// A whole field as a number (strtod; "nan"/"inf" parse and are rejected later as non-finite).
-bool to_double(std::string_view field, double& out) {
-  if (field.empty()) return false;
-  const std::string s(field);
-  char* end = nullptr;
-  errno = 0;
-  out = std::strtod(s.c_str(), &end);
-  return end == s.c_str() + s.size() && errno != ERANGE;
 }
 
 }  // namespace
@@ -97,12 +85,12 @@ ocean::ProfileLevels parse_profile_csv(std::string_view text, const std::string&
                       "{}), found {}",
                       source, line_no, header.size(), header_line, fields.size()));
     auto value = [&](int col, const char* name) {
-      double v = 0;
-      if (!to_double(fields[static_cast<std::size_t>(col)], v))
+      const auto v = to_double(fields[static_cast<std::size_t>(col)]);
+      if (!v)
         throw InputError(fmt::format("{}:{}: column {} ({}): expected a number, found '{}'", source,
                                      line_no, col + 1, name,
                                      fields[static_cast<std::size_t>(col)]));
-      return v;
+      return *v;
     };
     lv.z.push_back(
         value(col_z, lv.axis == ocean::VerticalAxis::depth_m ? "depth_m" : "pressure_dbar"));

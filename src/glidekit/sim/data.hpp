@@ -46,10 +46,9 @@ struct Data {
   actuators::ConsumerArray cycle_start_energy{};
   double cycle_max_depth_m = 0;
 
-  // The last inflection: when, where, and how fast the glider was moving vertically (up
-  // positive) when the yo-yo switched phase (to explain a broach or an overshoot).
-  double inflection_t_s = 0, inflection_depth_m = 0, inflection_rise_m_s = 0;
-  bool inflected = false;
+  // At the last inflection (its time is ctl.yoyo.phase_start_s): depth, and vertical speed
+  // (up positive), to explain a broach.
+  double inflection_depth_m = 0, inflection_rise_m_s = 0;
 
   // Time series: `columns` names, `rows` row-major values (columns.size() per row).
   std::vector<std::string> columns;

@@ -271,8 +271,6 @@ bool tick(const Model& m, Data& d) {
   const double pressure = d.dyn.water.pressure_dbar;
   d.cmd = control::update(m.control, d.ctl, meas, t0);
   if (d.cmd.inflected) {
-    d.inflected = true;
-    d.inflection_t_s = t0;
     d.inflection_depth_m = p.z();
     d.inflection_rise_m_s = -d.dyn.p_dot.z();  // p_dot = R(q) v, NED: down positive
   }
@@ -344,9 +342,10 @@ bool tick(const Model& m, Data& d) {
     std::string why =
         fmt::format("broached the surface while {} at t = {:.1f} s",
                     d.act.phase == actuators::Phase::dive ? "diving" : "climbing", t1);
-    if (d.inflected && d.act.phase == actuators::Phase::dive)
-      why += fmt::format(", {:.0f} s after inflecting at {:.1f} m while rising at {:.2f} m/s",
-                         t1 - d.inflection_t_s, d.inflection_depth_m, d.inflection_rise_m_s);
+    if (d.ctl.yoyo.inflections > 0 && d.act.phase == actuators::Phase::dive)
+      why +=
+          fmt::format(", {:.0f} s after inflecting at {:.1f} m while rising at {:.2f} m/s",
+                      t1 - d.ctl.yoyo.phase_start_s, d.inflection_depth_m, d.inflection_rise_m_s);
     return end(d, why, true);
   }
   if (m.ocean->bottom_depth_m() && p1.z() >= *m.ocean->bottom_depth_m())
