@@ -73,14 +73,7 @@ int simulate(const Options& o) {
                s.endurance_days, s.range_km);
     for (const auto& p : written) fmt::print("  wrote {}\n", p.string());
   }
-  if (s.failed) {
-    if (s.end_reason.find("broached the surface while diving") != std::string::npos)
-      throw RunError(s.end_reason +
-                     "\n  the engine could not make the glider heavy before it reached the "
-                     "surface: try a deeper mission.yoyo.climb_depth_m, a smaller "
-                     "buoyancy_fraction or a shallower pitch_deg");
-    throw RunError(s.end_reason);
-  }
+  if (s.failed) throw RunError(sim::failure_message(s));
   return 0;
 }
 

@@ -61,7 +61,7 @@ py::tuple simulate(const Run& run, std::optional<std::int64_t> cycles,
   const sim::Data& d = o.data;
   const sim::Summary& s = o.summary;
   if (r.output.dir) io::write_sim_outputs(*r.output.dir, r.output, r.model, d, s);
-  if (check && s.failed) throw RunError(s.end_reason);
+  if (check && s.failed) throw RunError(sim::failure_message(s));
 
   const std::size_t nc = d.columns.size();
   const std::size_t nr = nc ? d.rows.size() / nc : 0;

@@ -147,10 +147,15 @@ TEST(SimulateCli, BroachingExplainsTheInflectionAndSuggestsAFix) {
   EXPECT_NE(r.err.find("after inflecting at 9."), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("while rising at 0."), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("try a deeper mission.yoyo.climb_depth_m"), std::string::npos) << r.err;
+  const auto j = testing::run_glidekit("simulate '" + run.string() + "' --json");
+  EXPECT_EQ(j.exit_code, 1);
+  const auto doc = nlohmann::json::parse(j.out);
+  EXPECT_NE(doc.at("end_advice").get<std::string>().find("climb_depth_m"), std::string::npos);
   // From 30 m the same glider flies.
   const auto ok = testing::run_glidekit("simulate '" + run.string() +
                                         "' --set mission.yoyo.climb_depth_m=30 --json");
   EXPECT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_EQ(nlohmann::json::parse(ok.out).at("end_advice"), "");
   std::filesystem::remove(run);
 }
 

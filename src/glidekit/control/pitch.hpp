@@ -1,11 +1,13 @@
 // Pitch controller: moving-mass position = steady-glide trim (feed-forward) + PI on pitch error.
 //
-// Capture: after a (re)start (each inflection) the command is the feed-forward alone until
-// the pitch first comes within capture_deg of the new target (or capture_timeout_s has
-// passed); the PI then takes over. A PI acting on the whole 2x35 deg step of an inflection
-// kicks the mass far past its trim (Kp e) and the glider overshoots its new pitch by 10-20
-// deg; moving the mass to the trim and servoing once near the target is what gliders do
-// (the Slocum moves its battery to the position for the commanded pitch, then servos).
+// Capture: after a (re)start (each inflection) the command is x_ff - Kp e with the integrator
+// at rest until the pitch first comes within capture_deg of the new target (or
+// capture_timeout_s has passed); the PI then takes over. A PI acting on the whole 2x35 deg step of
+// an inflection winds up (e of ~70 deg for tens of seconds) and the glider overshoots its new pitch
+// by 7-23 deg; moving the mass towards the trim and servoing once near the target is what gliders
+// do (the Slocum moves its battery to the position for the commanded pitch, then servos). The
+// proportional term stays: the feed-forward alone pitches over too slowly at a 10 m inflection
+// (docs/actuators-control.md, "Pitch").
 //
 //   e = theta_target - theta;  x = x_ff - (Kp e + Ki integral(e) dt)
 // (moving the mass aft, x decreasing, raises the nose, so positive gains enter with a minus).
@@ -24,7 +26,7 @@ struct PitchParams {
   double kp_m_per_rad = 0;    // proportional gain
   double ki_m_per_rad_s = 0;  // integral gain
   double deadband_rad = 0;
-  double capture_rad = 0;           // feed-forward only until |e| first falls within this (0: off)
+  double capture_rad = 0;           // integrator at rest until |e| first falls within this (0: off)
   double capture_timeout_s = 0;     // ... or until this long after the (re)start
   double x_min_m = 0, x_max_m = 0;  // moving-mass travel limits
 };

@@ -12,8 +12,7 @@ void acceleration(const Model& /*m*/, Data& d) noexcept {
   // M = [A B; B^T D] is symmetric positive definite (M_RB, eq. 3.44, plus M_A), so A and the
   // Schur complement S = D - B^T A^-1 B are too; block elimination (Golub & Van Loan 2013,
   // "Matrix Computations", sec. 3.2.11 / 4.2) with Eigen's closed-form 3x3 inverses costs a
-  // third of a 6x6 Cholesky. A non-definite M (a bad model) shows as a non-finite result,
-  // which stops the run (sim/simulator).
+  // third of a 6x6 Cholesky. Model::finalize checks M positive definite (mass_matrix.cpp).
   const Matrix3 A = d.M.topLeftCorner<3, 3>(), B = d.M.topRightCorner<3, 3>();
   const Matrix3 A_inv = A.inverse();
   const Matrix3 A_inv_B = A_inv * B;

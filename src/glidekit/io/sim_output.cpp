@@ -90,6 +90,7 @@ nlohmann::json summary_json(const sim::Model& m, const sim::Summary& s) {
   j["total_energy_j"] = s.total_energy_j;
   j["battery_remaining_j"] = s.battery_remaining_j;
   j["end_reason"] = s.end_reason;
+  j["end_advice"] = s.end_advice;
   j["failed"] = s.failed;
   j["integrator"] = m.settings.integrator == sim::IntegratorKind::rk4 ? "rk4" : "dopri5";
   j["step_s"] = m.settings.step_s;

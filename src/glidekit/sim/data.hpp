@@ -58,7 +58,8 @@ struct Data {
   long steps = 0;  // integrator steps taken
   long ticks = 0;  // controller ticks
   std::string end_reason;
-  bool failed = false;  // the run left its envelope (end_reason says how)
+  std::string end_advice;  // for some failures: what to change in the run (may be empty)
+  bool failed = false;     // the run left its envelope (end_reason says how)
 };
 
 }  // namespace glidekit::sim

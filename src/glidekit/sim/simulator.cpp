@@ -105,8 +105,9 @@ void close_cycle(Data& d) {
   start_cycle(d);
 }
 
-bool end(Data& d, std::string reason, bool failed) {
+bool end(Data& d, std::string reason, bool failed, std::string advice = {}) {
   d.end_reason = std::move(reason);
+  d.end_advice = std::move(advice);
   d.failed = failed;
   return false;
 }
@@ -342,11 +343,14 @@ bool tick(const Model& m, Data& d) {
     std::string why =
         fmt::format("broached the surface while {} at t = {:.1f} s",
                     d.act.phase == actuators::Phase::dive ? "diving" : "climbing", t1);
-    if (d.ctl.yoyo.inflections > 0 && d.act.phase == actuators::Phase::dive)
-      why +=
-          fmt::format(", {:.0f} s after inflecting at {:.1f} m while rising at {:.2f} m/s",
-                      t1 - d.ctl.yoyo.phase_start_s, d.inflection_depth_m, d.inflection_rise_m_s);
-    return end(d, why, true);
+    if (d.ctl.yoyo.inflections == 0 || d.act.phase != actuators::Phase::dive)
+      return end(d, why, true);
+    why += fmt::format(", {:.0f} s after inflecting at {:.1f} m while rising at {:.2f} m/s",
+                       t1 - d.ctl.yoyo.phase_start_s, d.inflection_depth_m, d.inflection_rise_m_s);
+    return end(d, why, true,
+               "the engine could not make the glider heavy before it reached the surface: try a "
+               "deeper mission.yoyo.climb_depth_m, a smaller buoyancy_fraction or a shallower "
+               "pitch_deg");
   }
   if (m.ocean->bottom_depth_m() && p1.z() >= *m.ocean->bottom_depth_m())
     return end(
@@ -391,6 +395,7 @@ Summary summarize(const Model& m, const Data& d) {
   s.cycles = static_cast<long>(d.cycles.size());
   s.duration_s = d.t_s;
   s.end_reason = d.end_reason;
+  s.end_advice = d.end_advice;
   s.failed = d.failed;
   s.total_energy_j = d.energy.total_j();
   s.battery_remaining_j = actuators::remaining_j(m.actuators.battery, d.battery);
@@ -434,6 +439,10 @@ Summary summarize(const Model& m, const Data& d) {
     s.range_km = endurance_s * s.mean_speed_over_ground_m_s / 1000.0;
   }
   return s;
+}
+
+std::string failure_message(const Summary& s) {
+  return s.end_advice.empty() ? s.end_reason : s.end_reason + "\n  " + s.end_advice;
 }
 
 }  // namespace glidekit::sim

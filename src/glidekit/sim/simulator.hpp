@@ -44,8 +44,11 @@ struct Summary {
   double total_energy_j = 0;
   double battery_remaining_j = 0;
   std::string end_reason;
+  std::string end_advice;  // Data::end_advice
   bool failed = false;
 };
 Summary summarize(const Model& m, const Data& d);
+/// A failed run's message: the end reason, and on a second line the advice if there is one.
+std::string failure_message(const Summary& s);
 
 }  // namespace glidekit::sim
