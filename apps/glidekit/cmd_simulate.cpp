@@ -69,8 +69,12 @@ int simulate(const Options& o) {
     for (auto c : actuators::kConsumers)
       fmt::print("    {:<14} {:10.1f} J\n", actuators::consumer_name(c),
                  actuators::at(s.energy_per_cycle_by_consumer_j, c));
-    fmt::print("  mean power: {:.3f} W; endurance {:.1f} days; range {:.0f} km\n", s.mean_power_w,
-               s.endurance_days, s.range_km);
+    if (s.failed)
+      fmt::print("  mean power: {:.3f} W; no endurance or range (the run did not fly them)\n",
+                 s.mean_power_w);
+    else
+      fmt::print("  mean power: {:.3f} W; endurance {:.1f} days; range {:.0f} km\n",
+                 s.mean_power_w, s.endurance_days, s.range_km);
     for (const auto& p : written) fmt::print("  wrote {}\n", p.string());
   }
   if (s.failed) throw RunError(sim::failure_message(s));

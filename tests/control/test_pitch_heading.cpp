@@ -15,6 +15,7 @@ namespace {
 
 using glidekit::testing::map;
 using glidekit::testing::num;
+using actuators::Phase;
 
 // First-order pitch plant: theta relaxes with time constant tau toward
 // theta_ss(x) = -k (x - x0): moving the mass forward (x up) pitches the nose down.
@@ -175,46 +176,116 @@ TEST(Heading, WrapAngles) {
   EXPECT_NEAR(wrap_pi(0.3), 0.3, 1e-15);
 }
 
+TEST(Heading, PolePlacementOnTheNomotoModel) {
+  // Closed loop of T psi_ddot + psi_dot = K (Kp e - Kd psi_dot): T s^2 + (1 + K Kd) s + K Kp.
+  for (const Nomoto n : {Nomoto{0.5, 8.0}, Nomoto{-0.3, 4.0}, Nomoto{2.0, -3.0}}) {
+    const double w = 0.06, zeta = 0.9;
+    const HeadingGains g = place_poles(n, w, zeta);
+    EXPECT_NEAR(n.K_per_s * g.kp / n.T_s, w * w, 1e-12);
+    EXPECT_NEAR((1.0 + n.K_per_s * g.kd_s) / n.T_s, 2 * zeta * w, 1e-12);
+    EXPECT_NEAR(g.ki_per_s, w * g.kp / 10.0, 1e-15);
+  }
+  const HeadingGains none = place_poles(Nomoto{0.0, 5.0}, 0.06, 0.9);
+  EXPECT_EQ(none.kp, 0.0);
+}
+
+/// Derived gains for a Nomoto plant, in both phases (the climb's with the opposite sign, as
+/// a battery-roll glider's), and a rate-limited actuator.
+struct NomotoLoop {
+  Nomoto plant;
+  HeadingParams p;
+  actuators::RudderParams rp;
+  explicit NomotoLoop(Nomoto n, double heading_deg) : plant(n) {
+    cfg::Node mission = map();
+    mission.set("heading_deg", num(heading_deg));
+    cfg::Reader r(mission, "mission");
+    p = read_heading(r, 25 * kDegToRad);
+    p.dive = place_poles(n, p.bandwidth_rad_s, p.damping_ratio);
+    p.climb = place_poles(Nomoto{-n.K_per_s, n.T_s}, p.bandwidth_rad_s, p.damping_ratio);
+    cfg::Node e = map();
+    cfg::Reader rr(e, "rudder");
+    rp = actuators::read_rudder(rr, 25 * kDegToRad);
+  }
+};
+
 TEST(Heading, TurnsTheShortWayAcrossNorthSouthAndConverges) {
-  cfg::Node mission = map();
-  mission.set("heading_deg", num(170));
-  cfg::Reader r(mission, "mission");
-  const HeadingParams p = read_heading(r, 25 * kDegToRad);
-  cfg::Node e = map();
-  cfg::Reader rr(e, "rudder");
-  const actuators::RudderParams rp = actuators::read_rudder(rr, 25 * kDegToRad);
-  actuators::RudderState rs = actuators::initial_rudder(rp);
+  for (const Phase phase : {Phase::dive, Phase::climb}) {
+    NomotoLoop loop(Nomoto{0.4, 6.0}, 170);
+    const double K = phase == Phase::dive ? 0.4 : -0.4, T = 6.0, disturbance = 0.002;
+    actuators::RudderState rs = actuators::initial_rudder(loop.rp);
+    HeadingState s;
+    double psi = -170 * kDegToRad, r = 0, max_abs = 0;
+    for (int t = 0; t < 1500; ++t) {
+      const double d = update(loop.p, s, psi, r, phase, t);
+      max_abs = std::max(max_abs, std::abs(d));
+      actuators::command(loop.rp, rs, t, d);
+      for (int i = 0; i < 10; ++i) {
+        // T r_dot + r = K delta + disturbance (a constant yaw bias that needs the integral).
+        r += 0.1 * (K * actuators::angle_at(rs, t + 0.1 * i) + disturbance - r) / T;
+        psi = wrap_pi(psi + 0.1 * r);
+        ASSERT_GT(std::abs(psi), 150 * kDegToRad) << "went the long way round at t=" << t;
+      }
+    }
+    EXPECT_LE(max_abs, 25 * kDegToRad + 1e-15);
+    EXPECT_NEAR(wrap_pi(psi - loop.p.heading_rad), 0.0, 0.2 * kDegToRad);
+    // The integral holds the steering that cancels the disturbance.
+    EXPECT_NEAR(s.last_command_rad, -disturbance / K, 0.002);
+  }
+}
+
+TEST(Heading, NoLimitCycleOnAStepOf180Degrees) {
+  // A turn through the rudder's saturation: after the turn the rudder settles (no chatter) and
+  // the heading neither overshoots by more than a few degrees nor oscillates.
+  NomotoLoop loop(Nomoto{0.4, 6.0}, 179);
+  actuators::RudderState rs = actuators::initial_rudder(loop.rp);
   HeadingState s;
-  // First-order yaw plant: yaw rate = K * rudder + a constant disturbance (needs I action).
-  const double K = 0.05, disturbance = 0.002;
-  double psi = -170 * kDegToRad;
-  double max_abs_rudder = 0;
-  for (int t = 0; t < 1500; ++t) {
-    const double d = update(p, s, psi, t);
-    max_abs_rudder = std::max(max_abs_rudder, std::abs(d));
-    actuators::command(rp, rs, t, d);
+  double psi = 0, r = 0, reversals = 0, last_cmd = 0, last_sign = 0;
+  for (int t = 0; t < 1200; ++t) {
+    const double d = update(loop.p, s, psi, r, Phase::dive, t);
+    if (t > 300) {
+      const double step = d - last_cmd;
+      const double sign = step > 1e-6 ? 1 : step < -1e-6 ? -1 : 0;
+      if (sign != 0 && last_sign != 0 && sign != last_sign) ++reversals;
+      if (sign != 0) last_sign = sign;
+      EXPECT_LT(std::abs(wrap_pi(psi - loop.p.heading_rad)), 3 * kDegToRad) << t;
+    }
+    last_cmd = d;
+    actuators::command(loop.rp, rs, t, d);
     for (int i = 0; i < 10; ++i) {
-      psi = wrap_pi(psi + 0.1 * (K * actuators::angle_at(rs, t + 0.1 * i) + disturbance));
-      EXPECT_GT(std::abs(psi), 150 * kDegToRad) << "went the long way round at t=" << t;
+      r += 0.1 * (0.4 * actuators::angle_at(rs, t + 0.1 * i) - r) / 6.0;
+      psi = wrap_pi(psi + 0.1 * r);
     }
   }
-  EXPECT_LE(max_abs_rudder, 25 * kDegToRad + 1e-15);
-  EXPECT_NEAR(wrap_pi(psi - p.heading_rad), 0.0, 0.2 * kDegToRad);
-  // The integral holds the rudder that cancels the disturbance.
-  EXPECT_NEAR(s.last_command_rad, -disturbance / K, 0.003);
+  EXPECT_LE(reversals, 4) << "the rudder chatters after the turn";
 }
 
 TEST(Heading, AntiWindupWhenSaturated) {
   HeadingParams p;
   p.heading_rad = 0;
-  p.kp = 1;
-  p.ki_per_s = 0.01;
-  p.max_rudder_rad = 0.1;
+  p.dive.kp = 1;
+  p.dive.ki_per_s = 0.01;
+  p.max_command_rad = 0.1;
   HeadingState s;
-  for (int t = 0; t < 1000; ++t) EXPECT_DOUBLE_EQ(update(p, s, 1.0, t), -0.1);
-  EXPECT_LT(std::abs(p.ki_per_s * s.integral_rad_s), 0.1);
+  for (int t = 0; t < 1000; ++t) EXPECT_DOUBLE_EQ(update(p, s, 1.0, 0.0, Phase::dive, t), -0.1);
+  EXPECT_LT(std::abs(p.dive.ki_per_s * s.integral_rad_s), 0.1);
   // Error reverses: the rudder follows within one tick instead of unwinding for 1000 s.
-  EXPECT_GT(update(p, s, -0.3, 1000), 0.0);
+  EXPECT_GT(update(p, s, -0.3, 0.0, Phase::dive, 1000), 0.0);
+}
+
+TEST(Heading, GainsGivenInTheMissionAreUsedInBothPhases) {
+  cfg::Node mission = map();
+  cfg::Node hc = map();
+  hc.set("kp", num(0.5));
+  hc.set("kd_s", num(2.0));
+  mission.set("heading_control", hc);
+  cfg::Reader r(mission, "mission");
+  const HeadingParams p = read_heading(r, 0.3);
+  EXPECT_FALSE(p.derive_gains);
+  EXPECT_EQ(p.dive.kp, 0.5);
+  EXPECT_EQ(p.climb.kd_s, 2.0);
+  // The derivative acts on the measured heading rate: at zero error it opposes the rate.
+  HeadingState s;
+  EXPECT_NEAR(update(p, s, 0.0, 0.05, Phase::climb, 0.0), -0.1, 1e-15);
 }
 
 }  // namespace

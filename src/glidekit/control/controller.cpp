@@ -18,8 +18,9 @@ ControlParams read_control(cfg::Reader& mission, cfg::Reader* simulation,
     cfg::Reader er(empty, mission.key_path("pitch_control"));
     p.pitch = read_pitch(er, limits.x_min_m, limits.x_max_m);
   }
-  p.heading = read_heading(mission, limits.max_rudder_rad);
-  p.rudder = limits.max_rudder_rad > 0;
+  p.steering = limits.max_steering_rad > 0 ? limits.steering : vehicle::Steering::none;
+  p.heading = read_heading(mission, p.steering == vehicle::Steering::none ? 0.0
+                                                                          : limits.max_steering_rad);
   if (auto th = mission.optional_section("thruster")) p.thruster = read_thruster_policy(*th);
   return p;
 }
@@ -43,7 +44,10 @@ Commands update(const ControlParams& p, ControlState& s, const Measurements& m,
   }
   c.moving_mass_x_m =
       update(p.pitch, s.pitch, y.pitch_target_rad, m.pitch_rad, p.trim.for_phase(y.phase), t_s);
-  c.rudder_rad = p.rudder ? update(p.heading, s.heading, m.yaw_rad, t_s) : 0.0;
+  if (p.steering != vehicle::Steering::none) {
+    const double u = update(p.heading, s.heading, m.yaw_rad, m.yaw_rate_rad_s, y.phase, t_s);
+    (p.steering == vehicle::Steering::rudder ? c.rudder_rad : c.battery_roll_rad) = u;
+  }
   const double course = p.heading.heading_rad;
   c.thruster_u_v =
       update(p.thruster, s.thruster, speed_made_good(m.v_north_m_s, m.v_east_m_s, course));

@@ -2,7 +2,8 @@
 //
 //   (params, state, measurements at tick t) => commands, held (zero-order hold) until the
 //   next tick: yo-yo -> phase, engine target and pitch target; pitch PI + trim feed-forward
-//   -> moving-mass position; heading PI -> rudder; thruster policy -> control input.
+//   -> moving-mass position; heading PID -> rudder or battery roll (the vehicle's steering);
+//   thruster policy -> control input.
 #pragma once
 
 #include <cstdint>
@@ -13,6 +14,7 @@
 #include "glidekit/control/rate.hpp"
 #include "glidekit/control/thruster_policy.hpp"
 #include "glidekit/control/yoyo.hpp"
+#include "glidekit/vehicle/vehicle.hpp"
 
 namespace glidekit::control {
 
@@ -31,7 +33,7 @@ struct ControlParams {
   YoyoParams yoyo;
   PitchParams pitch;
   HeadingParams heading;  // commanded course (also for the thruster's speed made good)
-  bool rudder = false;    // false: no rudder, rudder command 0
+  vehicle::Steering steering = vehicle::Steering::none;  // what the heading PID moves
   ThrusterPolicyParams thruster;
   TrimFeedForward trim;
 };
@@ -40,7 +42,8 @@ struct ControlParams {
 struct ControlLimits {
   double engine_range_m3 = 0;
   double x_min_m = 0, x_max_m = 0;  // moving-mass travel
-  double max_rudder_rad = 0;        // 0: no rudder
+  vehicle::Steering steering = vehicle::Steering::none;
+  double max_steering_rad = 0;  // rudder or battery-roll limit (0: no steering)
 };
 
 /// Reads `mission` (yoyo, pitch_control, heading_deg, heading_control, thruster) and
@@ -61,6 +64,7 @@ struct Measurements {
   std::optional<double> altitude_m;        // above bottom, when measured
   double pitch_rad = 0;                    // theta
   double yaw_rad = 0;                      // psi
+  double yaw_rate_rad_s = 0;               // psi_dot (gyro: (q sin phi + r cos phi) / cos theta)
   double v_north_m_s = 0, v_east_m_s = 0;  // velocity over ground
 };
 
@@ -69,7 +73,8 @@ struct Commands {
   double engine_volume_m3 = 0;
   double pitch_target_rad = 0;
   double moving_mass_x_m = 0;
-  double rudder_rad = 0;
+  double rudder_rad = 0;        // actuator sign (positive turns to starboard)
+  double battery_roll_rad = 0;  // moving-mass roll (positive moves its CG to starboard)
   double thruster_u_v = 0;
   bool inflected = false;
   bool cycle_completed = false;

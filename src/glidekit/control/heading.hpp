@@ -1,9 +1,24 @@
-// Heading controller: rudder PI toward the commanded heading, with limits and anti-windup.
+// Heading controller: PID on the heading error with the derivative on the measured heading
+// rate, its output the steering command (rudder angle, or the battery's roll angle), with
+// limits and anti-windup.
 //
-//   e = wrap(psi_cmd - psi) in (-pi, pi];  delta = clamp(Kp e + Ki integral(e) dt, +/-max)
-// Positive rudder turns to starboard (increasing psi), see actuators/rudder.hpp.
+//   e = wrap(psi_cmd - psi) in (-pi, pi];
+//   delta = clamp(Kp e + Ki integral(e) dt - Kd psi_dot, +/- max)
+// Positive rudder turns to starboard (increasing psi), see actuators/rudder.hpp; positive
+// battery roll moves its CG to starboard (vehicle.hpp), which turns a diving glider to
+// starboard and a climbing one to port (the lift reverses between dive and climb; Eriksen et
+// al. 2001 for Seaglider). The gains are held per phase (dive, climb; the surface takes the
+// climb's), so each may have its own sign and size.
+//
+// Gains, unless the mission gives them: pole placement on the first-order Nomoto model
+// T psi_ddot + psi_dot = K delta of the vehicle's own yaw dynamics at the steady glide of each
+// phase (Nomoto et al. 1957; Fossen 2021, sec. 7.2 and 15.3 "PID pole placement"):
+//   Kp = T w_n^2 / K,   Kd = (2 zeta w_n T - 1) / K,   Ki = w_n Kp / 10,
+// with the closed-loop natural frequency w_n and damping ratio zeta of the mission (defaults
+// 0.06 rad/s and 0.9). K and T are identified by sim::Model::finalize (sim/yaw_dynamics.hpp).
 #pragma once
 
+#include "glidekit/actuators/hotel.hpp"
 #include "glidekit/core/config.hpp"
 
 namespace glidekit::control {
@@ -11,17 +26,41 @@ namespace glidekit::control {
 /// Angle wrapped to (-pi, pi].
 double wrap_pi(double a_rad) noexcept;
 
-struct HeadingParams {
-  double heading_rad = 0;  // commanded heading (mission.heading_deg)
-  double kp = 0;           // rad rudder per rad heading error
-  double ki_per_s = 0;     // rad rudder per rad s
-  double max_rudder_rad = 0;
-  double deadband_rad = 0;
+struct HeadingGains {
+  double kp = 0;        // rad command per rad heading error
+  double ki_per_s = 0;  // rad command per rad s
+  double kd_s = 0;      // rad command per rad/s heading rate
 };
 
-/// Reads the `mission` map: heading_deg (default 0 = north) and the optional
-/// heading_control map: kp (1.0), ki_per_s (0.01), deadband_deg (0).
-HeadingParams read_heading(cfg::Reader& mission, double max_rudder_rad);
+/// First-order Nomoto model of the yaw response to the steering input:
+/// T psi_ddot + psi_dot = K delta (K in 1/s, T in s; T < 0 for a directionally unstable craft).
+struct Nomoto {
+  double K_per_s = 0;
+  double T_s = 0;
+};
+
+/// Pole placement (header): the gains that give the Nomoto model the closed-loop natural
+/// frequency w_n and damping ratio zeta. K = 0 gives zero gains.
+HeadingGains place_poles(const Nomoto& n, double omega_n_rad_s, double zeta) noexcept;
+
+struct HeadingParams {
+  double heading_rad = 0;      // commanded heading (mission.heading_deg)
+  double max_command_rad = 0;  // rudder or battery roll limit; 0: no steering
+  HeadingGains dive, climb;    // per phase (surface: climb)
+  Nomoto dive_yaw, climb_yaw;  // the yaw models the derived gains were placed on
+  bool derive_gains = true;    // gains from the vehicle's yaw dynamics (sim::Model::finalize)
+  double bandwidth_rad_s = 0.06;
+  double damping_ratio = 0.9;
+  double deadband_rad = 0;
+  const HeadingGains& gains(actuators::Phase p) const noexcept {
+    return p == actuators::Phase::dive ? dive : climb;
+  }
+};
+
+/// Reads the `mission` map: heading_deg (default 0 = north) and the optional heading_control
+/// map: bandwidth_rad_s (0.06), damping_ratio (0.9), deadband_deg (0), or the gains kp,
+/// ki_per_s, kd_s given directly (then used in both phases, not derived).
+HeadingParams read_heading(cfg::Reader& mission, double max_command_rad);
 
 struct HeadingState {
   double integral_rad_s = 0;
@@ -30,7 +69,8 @@ struct HeadingState {
   bool started = false;
 };
 
-/// (params, state, measured yaw psi, t) => rudder angle [rad].
-double update(const HeadingParams& p, HeadingState& s, double yaw_rad, double t_s) noexcept;
+/// (params, state, measured yaw psi and heading rate psi_dot, phase, t) => steering command.
+double update(const HeadingParams& p, HeadingState& s, double yaw_rad, double yaw_rate_rad_s,
+              actuators::Phase phase, double t_s) noexcept;
 
 }  // namespace glidekit::control

@@ -22,6 +22,13 @@ cfg::Num nonpositive() {
   return n;
 }
 
+cfg::Num nonpositive_damping() {
+  cfg::Num n;
+  n.max = 0.0;
+  n.expected = "a number <= 0 (damping opposes the rotation)";
+  return n;
+}
+
 bool is_added_mass_diagonal(std::string_view name) {
   return name == "X_udot" || name == "Y_vdot" || name == "Z_wdot" || name == "K_pdot" ||
          name == "M_qdot" || name == "N_rdot";
@@ -90,19 +97,64 @@ std::shared_ptr<const HydroModel> read_coefficients(cfg::Reader& r, double rho_r
   return std::make_shared<CoefficientModel>("coefficients", c, rho);
 }
 
-std::shared_ptr<const HydroModel> read_lift_drag(cfg::Reader& r, double rho_ref) {
-  // Leonard & Graver 2001, sec. II; key names as in lift_drag_model.hpp.
+// Lateral-directional terms and the separated-flow coefficients of a lift-drag vehicle that
+// its file does not give, estimated from its geometry with Prestero's method (Prestero 2001,
+// ch. 4; prestero.hpp), the added-mass (Munk) parts excluded since the lift-drag model takes
+// those from its own M_A through C_A (Fossen 2021, eq. 6.43).
+struct LateralEstimate {
+  double K_beta, K_MR, K_MY, K_Y_dr, K_K_dr, K_N_dr;
+  Vector3 K_Omega2;
+  double K_cf_v, K_cf_w, K_Mcf_w, K_Ncf_v;
+};
+
+LateralEstimate estimate_lateral(const vehicle::Vehicle& v, double rho) {
+  const Coefficients c = estimate_prestero(v, rho);
+  const Coefficients munk = added_mass_parts(c);
+  LateralEstimate e{};
+  // Y = Y_uv u v ~ K_beta beta V^2 (body lift and fins); N likewise without the Munk moment.
+  e.K_beta = c.Y_uv - munk.Y_uv;
+  e.K_MY = c.N_uv - munk.N_uv;
+  // A vertical fin at height z_f with k = 1/2 rho c_La S feels Y_f = -k V^2 beta, so it rolls
+  // the body by K = -z_f Y_f (Fossen 2021, eq. 3.1 moment of a point force); a movable one
+  // (rudder) adds Y = k u|u| delta_r (Prestero 2001, sec. 4.6) and the same roll moment.
+  e.K_MR = 0;
+  e.K_K_dr = 0;
+  for (const vehicle::LiftingSurface& s : v.surfaces) {
+    if (!s.vertical) continue;
+    const double k = 0.5 * rho * s.lift_slope_per_rad * s.planform_area_m2;
+    e.K_MR += s.r_m.z() * k;
+    if (s.movable) e.K_K_dr -= s.r_m.z() * k;
+  }
+  e.K_Y_dr = c.Y_uudr;
+  e.K_N_dr = c.N_uudr;
+  // Crossflow drag of the rotating body and of the body in crossflow (Prestero 2001, sec. 4.3).
+  e.K_Omega2 = Vector3(c.K_pp, c.M_qq, c.N_rr);
+  e.K_cf_v = -c.Y_vv;
+  e.K_cf_w = -c.Z_ww;
+  e.K_Mcf_w = c.M_ww;
+  e.K_Ncf_v = c.N_vv;
+  return e;
+}
+
+std::shared_ptr<const HydroModel> read_lift_drag(cfg::Reader& r, const vehicle::Vehicle& v,
+                                                 double rho_ref) {
+  // Leonard & Graver 2001, sec. II; key names as in lift_drag_model.hpp. The lateral terms
+  // and the crossflow coefficients default to the vehicle's geometric estimate (above).
   LiftDragParams p;
   p.rho_ref_kg_m3 = r.number_or("reference_density_kg_m3", rho_ref, cfg::positive());
+  const LateralEstimate e = estimate_lateral(v, p.rho_ref_kg_m3);
   p.K_L0 = r.number_or("K_L0", 0.0);
   p.K_L = r.number("K_L");
   p.K_D0 = r.number("K_D0", cfg::nonnegative());
   p.K_D = r.number("K_D", cfg::nonnegative());
-  p.K_beta = r.number_or("K_beta", 0.0);
+  p.K_beta = r.number_or("K_beta", e.K_beta);
   p.K_M0 = r.number_or("K_M0", 0.0);
   p.K_M = r.number("K_M");
-  p.K_MR = r.number_or("K_MR", 0.0);
-  p.K_MY = r.number_or("K_MY", 0.0);
+  p.K_MR = r.number_or("K_MR", e.K_MR);
+  p.K_MY = r.number_or("K_MY", e.K_MY);
+  p.K_Y_dr = r.number_or("K_Y_dr", e.K_Y_dr);
+  p.K_K_dr = r.number_or("K_K_dr", e.K_K_dr);
+  p.K_N_dr = r.number_or("K_N_dr", e.K_N_dr);
   const std::optional<double> k_all = r.optional_number("K_Omega");
   const std::optional<double> kp = r.optional_number("K_Omega_p");
   const std::optional<double> kq = r.optional_number("K_Omega_q");
@@ -113,6 +165,17 @@ std::shared_ptr<const HydroModel> read_lift_drag(cfg::Reader& r, double rho_ref)
            "K_Omega_r, not both");
   const double k0 = k_all.value_or(0.0);
   p.K_Omega = Vector3(kp.value_or(k0), kq.value_or(k0), kr.value_or(k0));
+  p.K_Omega2 = Vector3(r.number_or("K_Omega2_p", e.K_Omega2.x(), nonpositive_damping()),
+                       r.number_or("K_Omega2_q", e.K_Omega2.y(), nonpositive_damping()),
+                       r.number_or("K_Omega2_r", e.K_Omega2.z(), nonpositive_damping()));
+  // CHOICE: stall at 15 deg, fully separated at 25 deg: a wing of aspect ratio ~7 stalls at
+  // 12-16 deg (Hoerner & Borst 1985, ch. 4); gliders fly at 2-6 deg.
+  p.stall_rad = r.number_or("stall_deg", 15.0, cfg::range(1.0, 90.0)) * kDegToRad;
+  p.stall_width_rad = r.number_or("stall_width_deg", 10.0, cfg::range(1.0, 90.0)) * kDegToRad;
+  p.K_cf_v = r.number_or("K_cf_v", e.K_cf_v, cfg::nonnegative());
+  p.K_cf_w = r.number_or("K_cf_w", e.K_cf_w, cfg::nonnegative());
+  p.K_Mcf_w = r.number_or("K_Mcf_w", e.K_Mcf_w);
+  p.K_Ncf_v = r.number_or("K_Ncf_v", e.K_Ncf_v);
   const std::vector<double> mf = r.numbers("added_mass_kg", cfg::nonnegative(), 3);
   p.added_mass_kg = Vector3(mf[0], mf[1], mf[2]);
   if (const auto jf = r.optional_numbers("added_inertia_kg_m2", cfg::nonnegative(), 3))
@@ -127,7 +190,7 @@ std::shared_ptr<const HydroModel> read_hydro_model(cfg::Reader& hydro, const veh
   const std::string model = hydro.choice("model", {"prestero", "coefficients", "lift-drag"});
   if (model == "prestero") return read_prestero(hydro, v, rho_ref_kg_m3);
   if (model == "coefficients") return read_coefficients(hydro, rho_ref_kg_m3);
-  return read_lift_drag(hydro, rho_ref_kg_m3);
+  return read_lift_drag(hydro, v, rho_ref_kg_m3);
 }
 
 }  // namespace glidekit::hydro

@@ -16,10 +16,14 @@
 //               M_uw = -(Z_wdot - X_udot), no body lift); every other missing coefficient is 0.
 //               reference_density_kg_m3: the density the values hold at (default rho_ref).
 // lift-drag     the wind-frame model of hydro/lift_drag_model.hpp: K_L, K_D0, K_D, K_M and
-//               added_mass_kg [m_f1, m_f2, m_f3] required; K_L0, K_M0, K_beta, K_MR, K_MY,
-//               K_Omega (one value for p, q, r) or K_Omega_p / K_Omega_q / K_Omega_r, and
-//               added_inertia_kg_m2 [J_f1, J_f2, J_f3] default 0; reference_density_kg_m3 as
-//               above.
+//               added_mass_kg [m_f1, m_f2, m_f3] required; K_L0, K_M0, K_Omega (one value
+//               for p, q, r) or K_Omega_p / K_Omega_q / K_Omega_r, and added_inertia_kg_m2
+//               [J_f1, J_f2, J_f3] default 0; the lateral-directional and large-angle terms
+//               K_beta, K_MR, K_MY, the rudder K_Y_dr, K_K_dr, K_N_dr, the quadratic
+//               rotational damping K_Omega2_p/q/r and the crossflow K_cf_v, K_cf_w, K_Mcf_w,
+//               K_Ncf_v default to the vehicle's geometric estimate (Prestero's method, the
+//               Munk parts excluded; hydro_schema.cpp), stall_deg 15 and stall_width_deg 10;
+//               reference_density_kg_m3 as above.
 #pragma once
 
 #include <memory>

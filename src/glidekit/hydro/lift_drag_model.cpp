@@ -14,13 +14,24 @@ Matrix6 LiftDragModel::added_mass(double rho_kg_m3) const {
   return Matrix6(d.asDiagonal()) * (rho_kg_m3 / p_.rho_ref_kg_m3);
 }
 
+double stall_weight(double abs_angle_rad, double stall_rad, double width_rad) noexcept {
+  // C1 smoothstep from attached (0) to separated (1) flow (header; after Beard & McLain 2012,
+  // eq. 4.9, whose sigmoid this replaces so that attached flow stays exact below stall).
+  if (abs_angle_rad <= stall_rad) return 0.0;
+  if (abs_angle_rad >= stall_rad + width_rad) return 1.0;
+  const double s = (abs_angle_rad - stall_rad) / width_rad;
+  return s * s * (3.0 - 2.0 * s);
+}
+
 Vector6 LiftDragModel::forces(const Vector6& nu_r, double rho_kg_m3,
-                              const Surfaces& /*surfaces*/) const noexcept {
+                              const Surfaces& surfaces) const noexcept {
   const Vector3 v = nu_r.head<3>();
   const Vector3 omega = nu_r.tail<3>();
   const double V2 = v.squaredNorm();
   Vector6 tau = Vector6::Zero();
-  if (!(V2 > 0.0)) return tau;
+  // Crossflow drag of the rotating body, present at any speed (Prestero 2001, sec. 4.3).
+  tau.tail<3>() = p_.K_Omega2.cwiseProduct(omega.cwiseProduct(omega.cwiseAbs()));
+  if (!(V2 > 0.0)) return tau * (rho_kg_m3 / p_.rho_ref_kg_m3);
   const double V = std::sqrt(V2);
   // Angles of attack and sideslip (Graver 2005, ch. 2): alpha = atan2(w, u),
   // beta = asin(v / V) = atan2(v, h) with h = |(u, w)|; their sines and cosines are the
@@ -31,19 +42,44 @@ Vector6 LiftDragModel::forces(const Vector6& nu_r, double rho_kg_m3,
   const double beta = std::atan2(v(1), h);
   const double ca = h > 0 ? v(0) / h : 1.0, sa = h > 0 ? v(2) / h : 0.0;
   const double cb = h / V, sb = v(1) / V;
-  // Wind-frame forces and moments (Leonard & Graver 2001, sec. II).
-  const double L = (p_.K_L0 + p_.K_L * alpha) * V2;
-  const double D = (p_.K_D0 + p_.K_D * alpha * alpha) * V2;
-  const double SF = p_.K_beta * beta * V2;
-  const double T1 = p_.K_MR * beta * V2;
-  const double T2 = (p_.K_M0 + p_.K_M * alpha) * V2;
-  const double T3 = p_.K_MY * beta * V2;
-  // R_BW columns: the wind axes in body coordinates.
-  const Vector3 e1(ca * cb, sb, sa * cb);
-  const Vector3 e2(-ca * sb, cb, -sa * sb);
-  const Vector3 e3(-sa, 0.0, ca);
-  tau.head<3>() = -D * e1 + SF * e2 - L * e3;
-  tau.tail<3>() = T1 * e1 + T2 * e2 + T3 * e3 + p_.K_Omega.cwiseProduct(omega) * V2;
+  // Separated-flow weight (header): the larger of the angle-of-attack and sideslip weights.
+  const double sigma =
+      std::max(stall_weight(std::abs(alpha), p_.stall_rad, p_.stall_width_rad),
+               stall_weight(std::abs(beta), p_.stall_rad, p_.stall_width_rad));
+  Vector6 attached = Vector6::Zero();
+  if (sigma < 1.0) {
+    // Wind-frame forces and moments (Leonard & Graver 2001, sec. II).
+    const double L = (p_.K_L0 + p_.K_L * alpha) * V2;
+    const double D = (p_.K_D0 + p_.K_D * alpha * alpha) * V2;
+    const double SF = p_.K_beta * beta * V2;
+    const double T1 = p_.K_MR * beta * V2;
+    const double T2 = (p_.K_M0 + p_.K_M * alpha) * V2;
+    const double T3 = p_.K_MY * beta * V2;
+    // R_BW columns: the wind axes in body coordinates.
+    const Vector3 e1(ca * cb, sb, sa * cb);
+    const Vector3 e2(-ca * sb, cb, -sa * sb);
+    const Vector3 e3(-sa, 0.0, ca);
+    attached.head<3>() = -D * e1 + SF * e2 - L * e3;
+    attached.tail<3>() = T1 * e1 + T2 * e2 + T3 * e3;
+  }
+  Vector6 separated = Vector6::Zero();
+  if (sigma > 0.0) {
+    // Crossflow drag along each body axis (header; Prestero 2001, sec. 4.3).
+    const double vv = v(1) * std::abs(v(1)), ww = v(2) * std::abs(v(2));
+    separated(0) = -p_.K_D0 * v(0) * std::abs(v(0));
+    separated(1) = -p_.K_cf_v * vv;
+    separated(2) = -p_.K_cf_w * ww;
+    separated(4) = p_.K_Mcf_w * ww;
+    separated(5) = p_.K_Ncf_v * vv;
+  }
+  tau += (1.0 - sigma) * attached + sigma * separated;
+  // Rotational damping proportional to V^2 (Leonard & Graver 2001, sec. II), body axes.
+  tau.tail<3>() += p_.K_Omega.cwiseProduct(omega) * V2;
+  // Rudder (Prestero 2001, sec. 4.6 form: Y_uudr u|u| delta_r and its moments).
+  const double uu_dr = v(0) * std::abs(v(0)) * surfaces.rudder_rad;
+  tau(1) += p_.K_Y_dr * uu_dr;
+  tau(3) += p_.K_K_dr * uu_dr;
+  tau(5) += p_.K_N_dr * uu_dr;
   return tau * (rho_kg_m3 / p_.rho_ref_kg_m3);
 }
 
@@ -61,6 +97,18 @@ std::vector<std::pair<std::string, double>> LiftDragModel::report(double rho_kg_
           {"K_Omega_p", p_.K_Omega(0) * k},
           {"K_Omega_q", p_.K_Omega(1) * k},
           {"K_Omega_r", p_.K_Omega(2) * k},
+          {"K_Omega2_p", p_.K_Omega2(0) * k},
+          {"K_Omega2_q", p_.K_Omega2(1) * k},
+          {"K_Omega2_r", p_.K_Omega2(2) * k},
+          {"K_Y_dr", p_.K_Y_dr * k},
+          {"K_K_dr", p_.K_K_dr * k},
+          {"K_N_dr", p_.K_N_dr * k},
+          {"stall_deg", p_.stall_rad * kRadToDeg},
+          {"stall_width_deg", p_.stall_width_rad * kRadToDeg},
+          {"K_cf_v", p_.K_cf_v * k},
+          {"K_cf_w", p_.K_cf_w * k},
+          {"K_Mcf_w", p_.K_Mcf_w * k},
+          {"K_Ncf_v", p_.K_Ncf_v * k},
           {"m_f1", p_.added_mass_kg(0) * k},
           {"m_f2", p_.added_mass_kg(1) * k},
           {"m_f3", p_.added_mass_kg(2) * k},

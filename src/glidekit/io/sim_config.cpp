@@ -59,7 +59,9 @@ actuators::ActuatorParams read_actuators(cfg::Reader& vr, const vehicle::Vehicle
 void read_settings(cfg::Reader& s, sim::Settings& st, double mission_heading_rad) {
   const std::string kind = s.choice_or("integrator", {"rk4", "dopri5"}, "rk4");
   st.integrator = kind == "rk4" ? sim::IntegratorKind::rk4 : sim::IntegratorKind::dopri5;
-  st.step_s = s.number_or("step_s", 0.25, cfg::range_open_low(0, 10));
+  const std::optional<double> step = s.optional_number("step_s", cfg::range_open_low(0, 10));
+  st.step_s = step.value_or(0.25);
+  st.step_auto = !step;
   st.abs_tol = s.number_or("abs_tol", 1e-8, cfg::positive());
   st.rel_tol = s.number_or("rel_tol", 1e-7, cfg::positive());
   st.output_interval_s = s.number_or("output_interval_s", 1.0, cfg::positive());
@@ -110,7 +112,11 @@ SimRun read_sim_run(const RunTree& run, const SimOverrides& overrides) {
   limits.engine_range_m3 = v->buoyancy_engine.range_m3;
   limits.x_min_m = v->moving_mass.x_min_m;
   limits.x_max_m = v->moving_mass.x_max_m;
-  limits.max_rudder_rad = m.actuators.rudder ? m.actuators.rudder->max_angle_rad : 0.0;
+  limits.steering = v->steering;
+  limits.max_steering_rad = v->steering == vehicle::Steering::rudder
+                                ? (m.actuators.rudder ? m.actuators.rudder->max_angle_rad : 0.0)
+                            : v->steering == vehicle::Steering::roll ? v->moving_mass.max_roll_rad
+                                                                     : 0.0;
   m.control = control::read_control(mr, &sr, limits);
   if (overrides.cycles) m.control.yoyo.cycles = *overrides.cycles;
   read_settings(sr, m.settings, m.control.heading.heading_rad);

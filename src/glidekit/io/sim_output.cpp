@@ -85,8 +85,9 @@ nlohmann::json summary_json(const sim::Model& m, const sim::Summary& s) {
         actuators::at(s.energy_per_cycle_by_consumer_j, c);
   j["energy_per_cycle_by_consumer_j"] = by;
   j["mean_power_w"] = s.mean_power_w;
-  j["endurance_days"] = s.endurance_days;
-  j["range_km"] = s.range_km;
+  // A run that left its envelope reports no endurance or range: it did not fly them.
+  j["endurance_days"] = s.failed ? nlohmann::json() : nlohmann::json(s.endurance_days);
+  j["range_km"] = s.failed ? nlohmann::json() : nlohmann::json(s.range_km);
   j["total_energy_j"] = s.total_energy_j;
   j["battery_remaining_j"] = s.battery_remaining_j;
   j["end_reason"] = s.end_reason;
@@ -94,6 +95,23 @@ nlohmann::json summary_json(const sim::Model& m, const sim::Summary& s) {
   j["failed"] = s.failed;
   j["integrator"] = m.settings.integrator == sim::IntegratorKind::rk4 ? "rk4" : "dopri5";
   j["step_s"] = m.settings.step_s;
+  // The heading controller as flown: its steering, and per phase the yaw model the gains were
+  // placed on (control/heading.hpp) and the gains.
+  const control::HeadingParams& h = m.control.heading;
+  nlohmann::json hc;
+  hc["steering"] = m.control.steering == vehicle::Steering::rudder ? "rudder"
+                   : m.control.steering == vehicle::Steering::roll ? "roll"
+                                                                   : "none";
+  hc["gains_derived"] = h.derive_gains;
+  hc["bandwidth_rad_s"] = h.bandwidth_rad_s;
+  hc["damping_ratio"] = h.damping_ratio;
+  const auto phase = [](const control::Nomoto& n, const control::HeadingGains& g) {
+    return nlohmann::json{{"nomoto_K_per_s", n.K_per_s}, {"nomoto_T_s", n.T_s},
+                          {"kp", g.kp},  {"ki_per_s", g.ki_per_s}, {"kd_s", g.kd_s}};
+  };
+  hc["dive"] = phase(h.dive_yaw, h.dive);
+  hc["climb"] = phase(h.climb_yaw, h.climb);
+  j["heading_control"] = hc;
   return j;
 }
 

@@ -21,6 +21,9 @@ namespace glidekit::sim {
 struct Settings {
   IntegratorKind integrator = IntegratorKind::rk4;
   double step_s = 0.25;                  // RK4 step; the adaptive integrator's largest step
+  // When true (a run file that does not set step_s), finalize() shortens step_s to what the
+  // vehicle's fastest mode allows for RK4 (sim/yaw_dynamics.hpp), as a divisor of the tick.
+  bool step_auto = false;
   double abs_tol = 1e-8;                 // Dormand-Prince absolute tolerance (state units)
   double rel_tol = 1e-7;                 // Dormand-Prince relative tolerance
   double output_interval_s = 1;          // time-series recording interval (rounded to ticks)

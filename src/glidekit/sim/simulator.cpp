@@ -9,6 +9,7 @@
 #include "glidekit/analysis/steady_glide.hpp"
 #include "glidekit/core/error.hpp"
 #include "glidekit/dynamics/dynamics.hpp"
+#include "glidekit/sim/yaw_dynamics.hpp"
 
 namespace glidekit::sim {
 
@@ -116,28 +117,62 @@ bool end(Data& d, std::string reason, bool failed, std::string advice = {}) {
 
 namespace {
 
-/// Pitch feed-forward per phase: the steady-glide moving-mass trim at the target pitch.
-control::TrimFeedForward steady_trim(const vehicle::Vehicle& v,
-                                     const std::shared_ptr<const hydro::HydroModel>& h,
-                                     const dynamics::WaterTable& water,
-                                     const control::YoyoParams& y) {
-  // The steady glide (analysis/steady_glide, Graver 2005 sec. 4.3) at the target pitch with
-  // the engine at either end of its range, in the water in the middle of the yo-yo band.
-  const ocean::WaterProperties w = water.at(0.5 * (y.dive_depth_m + y.climb_depth_m));
+/// The steady glides of the two phases at the target pitch with the engine at either end of
+/// its range, in the water in the middle of the yo-yo band (analysis/steady_glide, Graver 2005
+/// ch. 5): the pitch feed-forward and the point where the heading gains are placed.
+struct PhaseGlides {
+  analysis::GlideSolution dive, climb;
+  double depth_m = 0;
+};
+
+PhaseGlides phase_glides(const vehicle::Vehicle& v,
+                         const std::shared_ptr<const hydro::HydroModel>& h,
+                         const dynamics::WaterTable& water, const control::YoyoParams& y) {
+  PhaseGlides g;
+  g.depth_m = 0.5 * (y.dive_depth_m + y.climb_depth_m);
+  const ocean::WaterProperties w = water.at(g.depth_m);
   const double V_hull = dynamics::hull_volume(v, w.pressure_dbar, w.temperature_c);
   const analysis::SteadyGlide sg(v, h, w.density_kg_m3);
+  const auto glide = [&](double dv, double theta) {
+    return sg.from_net_mass_and_pitch(v.mass_kg() - w.density_kg_m3 * (V_hull + dv), theta);
+  };
+  g.dive = glide(-y.engine_volume_m3, -y.pitch_rad);
+  g.climb = glide(y.engine_volume_m3, y.pitch_rad);
+  return g;
+}
+
+/// Pitch feed-forward per phase: the steady-glide moving-mass trim at the target pitch.
+control::TrimFeedForward steady_trim(const vehicle::Vehicle& v, const PhaseGlides& g) {
   const double centre = 0.5 * (v.moving_mass.x_min_m + v.moving_mass.x_max_m);
-  const auto trim = [&](double dv, double theta) {
-    const double m0 = v.mass_kg() - w.density_kg_m3 * (V_hull + dv);
-    const analysis::GlideSolution s = sg.from_net_mass_and_pitch(m0, theta);
+  const auto trim = [&](const analysis::GlideSolution& s) {
     if (!s.feasible || !s.moving_mass_position_m) return centre;
     return std::clamp(*s.moving_mass_position_m, v.moving_mass.x_min_m, v.moving_mass.x_max_m);
   };
   control::TrimFeedForward t;
-  t.dive_m = trim(-y.engine_volume_m3, -y.pitch_rad);
-  t.climb_m = trim(y.engine_volume_m3, y.pitch_rad);
+  t.dive_m = trim(g.dive);
+  t.climb_m = trim(g.climb);
   t.surface_m = t.climb_m;
   return t;
+}
+
+/// Heading gains per phase placed on the vehicle's own yaw dynamics at the phase's steady
+/// glide (control/heading.hpp, sim/yaw_dynamics.hpp). A phase without a steady glide keeps
+/// zero gains (its run cannot fly that phase anyway).
+void derive_heading_gains(const dynamics::Model& dm, const PhaseGlides& g,
+                          vehicle::Steering steering, double rudder_to_hydro,
+                          control::HeadingParams& hp) {
+  const auto one = [&](const analysis::GlideSolution& s, control::Nomoto& yaw,
+                       control::HeadingGains& gains) {
+    const std::optional<SteadyPoint> p = steady_point(s, g.depth_m);
+    if (!p) return;
+    yaw = fit_nomoto(linearize_lateral(dm, *p, steering, rudder_to_hydro), hp.bandwidth_rad_s);
+    gains = control::place_poles(yaw, hp.bandwidth_rad_s, hp.damping_ratio);
+    // The derivative never undoes the craft's own yaw damping (a negative Kd would, where the
+    // design asks for less damping than the vehicle has): Kd K >= 0.
+    if (gains.kd_s * yaw.K_per_s < 0) gains.kd_s = 0;
+  };
+  one(g.dive, hp.dive_yaw, hp.dive);
+  one(g.climb, hp.climb_yaw, hp.climb);
 }
 
 }  // namespace
@@ -170,8 +205,24 @@ void Model::finalize() {
   dyn.finalize();
   frame.emplace(ocean->origin());
   // Pitch feed-forward from the water the dynamics will fly in (so that a water override, a
-  // test's uniform ocean or the Python module's, trims for the water it actually gets).
-  control.trim = steady_trim(*vehicle, hydro, dyn.water, control.yoyo);
+  // test's uniform ocean or the Python module's, trims for the water it actually gets), and
+  // the heading gains from the vehicle's yaw dynamics at the same glides.
+  const PhaseGlides glides = phase_glides(*vehicle, hydro, dyn.water, control.yoyo);
+  control.trim = steady_trim(*vehicle, glides);
+  if (control.steering != vehicle::Steering::none && control.heading.derive_gains)
+    derive_heading_gains(dyn, glides, control.steering, rudder_to_hydro, control.heading);
+  // The RK4 step within its stability region for the vehicle's fastest mode at either glide
+  // (|lambda h| <= 2.5 of RK4's ~2.8; sim/yaw_dynamics.hpp): a stiff roll damping, for one,
+  // would otherwise grow without bound once the roll is excited.
+  if (settings.step_auto && settings.integrator == IntegratorKind::rk4) {
+    double rate = 0;
+    for (const analysis::GlideSolution* gs : {&glides.dive, &glides.climb})
+      if (const std::optional<SteadyPoint> p = steady_point(*gs, glides.depth_m))
+        rate = std::max(rate, fastest_mode_rate(dyn, *p));
+    const double period = tick_period(*this);
+    if (rate > 0 && 2.5 / rate < settings.step_s)
+      settings.step_s = period / std::ceil(period / (2.5 / rate));
+  }
 }
 
 dynamics::Inputs inputs_at(const Model& m, const Data& d, double t_s) noexcept {
@@ -266,6 +317,10 @@ bool tick(const Model& m, Data& d) {
   if (m.ocean->bottom_depth_m()) meas.altitude_m = *m.ocean->bottom_depth_m() - p.z();
   meas.pitch_rad = e[1];
   meas.yaw_rad = e[2];
+  // Heading rate from the body rates, as a glider's attitude sensor gives it (Fossen 2021,
+  // eq. 2.29): psi_dot = (q sin phi + r cos phi) / cos theta.
+  meas.yaw_rate_rad_s = (d.dyn.nu[4] * std::sin(e[0]) + d.dyn.nu[5] * std::cos(e[0])) /
+                        std::max(std::cos(e[1]), 1e-3);
   meas.v_north_m_s = d.dyn.p_dot.x();
   meas.v_east_m_s = d.dyn.p_dot.y();
   const Vector3 v_w0 = water_velocity_ned(d.dyn);
@@ -280,7 +335,8 @@ bool tick(const Model& m, Data& d) {
 
   // 2. Command the actuators at t0 (zero-order hold: rates at the t0 pressure).
   actuators::command(m.actuators.engine, d.act.engine, t0, d.cmd.engine_volume_m3, pressure);
-  actuators::command(m.actuators.moving_mass, d.act.moving_mass, t0, d.cmd.moving_mass_x_m);
+  actuators::command(m.actuators.moving_mass, d.act.moving_mass, t0, d.cmd.moving_mass_x_m,
+                     d.cmd.battery_roll_rad);
   if (m.actuators.rudder)
     actuators::command(*m.actuators.rudder, d.act.rudder, t0, d.cmd.rudder_rad);
   if (m.actuators.thruster)

@@ -138,8 +138,14 @@ struct Thruster {
   Vector3 axis = Vector3::UnitX();  // unit vector, body frame
 };
 
+/// How the vehicle turns (`steering:` in the vehicle YAML): a movable vertical fin (Slocum, the
+/// seed paper's glider), or rolling the battery pack about the hull axis so the lift vector
+/// banks (Seaglider; Eriksen et al. 2001); none: it holds no heading.
+enum class Steering { none, rudder, roll };
+
 struct Vehicle {
   std::string name;
+  Steering steering = Steering::none;
   HullProfile hull;
   HullProperties hull_properties;
   double hull_compressibility_per_dbar = 0;  // fraction of volume lost per dbar

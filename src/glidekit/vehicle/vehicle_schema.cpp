@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "glidekit/core/error.hpp"
@@ -240,6 +241,27 @@ Vehicle read_vehicle(cfg::Reader& r) {
     if (!(a.norm() > 1e-9)) tr->fail("axis", "must be a non-zero direction");
     t.axis = a.normalized();
     v.thruster = t;
+  }
+
+  // --- steering: a rudder (a movable vertical fin) or the battery's roll; default: the rudder
+  // when there is one, else the roll when the moving mass can roll, else none.
+  {
+    const bool has_rudder = std::any_of(v.surfaces.begin(), v.surfaces.end(), [](const auto& s) {
+      return s.movable && s.vertical && s.max_deflection_rad > 0;
+    });
+    const bool can_roll = v.moving_mass.mass_kg > 0 && v.moving_mass.max_roll_rad > 0 &&
+                          v.moving_mass.roll_radius_m > 0;
+    const std::string fallback = has_rudder ? "rudder" : can_roll ? "roll" : "none";
+    const std::string s = r.choice_or("steering", {"rudder", "roll", "none"}, fallback);
+    if (s == "rudder" && !has_rudder)
+      r.fail("steering",
+             "steering by rudder needs a movable vertical fin (fins: [{vertical: true, movable: "
+             "true, max_deflection_deg: ...}])");
+    if (s == "roll" && !can_roll)
+      r.fail("steering",
+             "steering by roll needs a moving mass that rolls (moving_mass: roll_radius_m > 0 "
+             "and max_roll_deg > 0)");
+    v.steering = s == "rudder" ? Steering::rudder : s == "roll" ? Steering::roll : Steering::none;
   }
 
   // --- whole-vehicle checks: mass, CG inside the hull and below the CB, trim reachable.

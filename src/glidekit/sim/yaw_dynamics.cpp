@@ -1,0 +1,128 @@
+#include "glidekit/sim/yaw_dynamics.hpp"
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <complex>
+
+#include "glidekit/dynamics/dynamics.hpp"
+
+namespace glidekit::sim {
+
+std::optional<SteadyPoint> steady_point(const analysis::GlideSolution& g, double depth_m) {
+  if (!g.feasible || !std::isfinite(g.speed_m_s)) return std::nullopt;
+  SteadyPoint s;
+  dynamics::set_position(s.x, Vector3(0, 0, depth_m));
+  dynamics::set_attitude(s.x, dynamics::quaternion_from_euler(0, g.pitch_rad, 0));
+  Vector6 nu = Vector6::Zero();
+  nu(0) = g.speed_m_s * std::cos(g.angle_of_attack_rad);  // alpha = atan2(w, u)
+  nu(2) = g.speed_m_s * std::sin(g.angle_of_attack_rad);
+  dynamics::set_velocity(s.x, nu);
+  s.u.engine_volume_m3 = g.engine_volume_m3;
+  s.u.moving_mass_x_m = g.moving_mass_position_m.value_or(0.0);
+  return s;
+}
+
+LateralModel linearize_lateral(const dynamics::Model& dm, const SteadyPoint& s,
+                               vehicle::Steering steering, double rudder_to_hydro) {
+  dynamics::Data d;
+  const auto lateral_rates = [&](const dynamics::StateVector& x, const dynamics::Inputs& u) {
+    dynamics::StateVector xd;
+    dynamics::rhs(dm, d, 0.0, x, u, xd);
+    return Eigen::Vector3d(xd[dynamics::kNu + 1], xd[dynamics::kNu + 3], xd[dynamics::kNu + 5]);
+  };
+  const Vector3 e0 = dynamics::euler_from_quaternion(dynamics::attitude(s.x));
+  const double theta = e0.y();
+  LateralModel lm;
+  constexpr double h = 1e-6;  // central differences, O(h^2)
+  for (int j = 0; j < 4; ++j) {
+    dynamics::StateVector xp = s.x, xm = s.x;
+    if (j < 3) {
+      const int k = dynamics::kNu + (j == 0 ? 1 : j == 1 ? 3 : 5);  // v, p, r
+      xp[k] += h;
+      xm[k] -= h;
+    } else {
+      dynamics::set_attitude(xp, dynamics::quaternion_from_euler(h, theta, 0));
+      dynamics::set_attitude(xm, dynamics::quaternion_from_euler(-h, theta, 0));
+    }
+    lm.A.block<3, 1>(0, j) = (lateral_rates(xp, s.u) - lateral_rates(xm, s.u)) / (2 * h);
+  }
+  // phi_dot = p + (q sin phi + r cos phi) tan theta (Fossen 2021, eq. 2.29), at q = phi = 0.
+  lm.A.row(3) << 0, 1, std::tan(theta), 0;
+  dynamics::Inputs up = s.u, um = s.u;
+  if (steering == vehicle::Steering::rudder) {
+    up.rudder_rad += rudder_to_hydro * h;
+    um.rudder_rad -= rudder_to_hydro * h;
+  } else if (steering == vehicle::Steering::roll) {
+    up.moving_mass_roll_rad += h;
+    um.moving_mass_roll_rad -= h;
+  }
+  lm.b.head<3>() = (lateral_rates(s.x, up) - lateral_rates(s.x, um)) / (2 * h);
+  // psi_dot = (q sin phi + r cos phi) / cos theta (eq. 2.29), at q = phi = 0.
+  lm.c << 0, 0, 1.0 / std::cos(theta), 0;
+  return lm;
+}
+
+double fastest_mode_rate(const dynamics::Model& dm, const SteadyPoint& s) {
+  dynamics::Data d;
+  const Vector3 e0 = dynamics::euler_from_quaternion(dynamics::attitude(s.x));
+  // (nu, phi, theta) => (nu_dot, phi_dot, theta_dot); phi_dot, theta_dot from the Euler-angle
+  // kinematics (Fossen 2021, eq. 2.29) at the perturbed state.
+  const auto f = [&](const Eigen::Matrix<double, 8, 1>& z) {
+    dynamics::StateVector x = s.x;
+    x.segment<6>(dynamics::kNu) = z.head<6>();
+    dynamics::set_attitude(x, dynamics::quaternion_from_euler(z(6), z(7), e0.z()));
+    dynamics::StateVector xd;
+    dynamics::rhs(dm, d, 0.0, x, s.u, xd);
+    Eigen::Matrix<double, 8, 1> out;
+    out.head<6>() = xd.segment<6>(dynamics::kNu);
+    const double p = z(3), q = z(4), r = z(5), ph = z(6), th = z(7);
+    out(6) = p + (q * std::sin(ph) + r * std::cos(ph)) * std::tan(th);
+    out(7) = q * std::cos(ph) - r * std::sin(ph);
+    return out;
+  };
+  Eigen::Matrix<double, 8, 1> z0;
+  z0.head<6>() = s.x.segment<6>(dynamics::kNu);
+  z0(6) = e0.x();
+  z0(7) = e0.y();
+  Eigen::Matrix<double, 8, 8> J;
+  constexpr double h = 1e-6;
+  for (int j = 0; j < 8; ++j) {
+    Eigen::Matrix<double, 8, 1> zp = z0, zm = z0;
+    zp(j) += h;
+    zm(j) -= h;
+    J.col(j) = (f(zp) - f(zm)) / (2 * h);
+  }
+  if (!J.allFinite()) return 0.0;
+  return J.eigenvalues().cwiseAbs().maxCoeff();
+}
+
+control::Nomoto fit_nomoto(const LateralModel& lm, double omega_n) {
+  // Least squares on G(jw)(1 + jw T) = K (header), each frequency weighted by 1/|G|:
+  //   Re: K + (w Im G) T = Re G,   Im: -(w Re G) T = Im G.
+  using C = std::complex<double>;
+  constexpr int n = 13;
+  Eigen::Matrix<double, 2 * n, 2> M;
+  Eigen::Matrix<double, 2 * n, 1> y;
+  const Eigen::Matrix4cd A = lm.A.cast<C>();
+  const Eigen::Vector4cd b = lm.b.cast<C>();
+  const Eigen::RowVector4cd c = lm.c.cast<C>();
+  for (int k = 0; k < n; ++k) {
+    const double w = omega_n * std::pow(10.0, -0.6 + 1.2 * k / (n - 1));
+    const Eigen::Matrix4cd S = C(0, w) * Eigen::Matrix4cd::Identity() - A;
+    const C G = (c * S.partialPivLu().solve(b))(0);
+    const double s = std::abs(G) > 0 ? 1.0 / std::abs(G) : 0.0;
+    M.row(2 * k) << s, s * w * G.imag();
+    y(2 * k) = s * G.real();
+    M.row(2 * k + 1) << 0, -s * w * G.real();
+    y(2 * k + 1) = s * G.imag();
+  }
+  const Eigen::Vector2d kt = M.colPivHouseholderQr().solve(y);
+  control::Nomoto out;
+  if (kt.allFinite()) {
+    out.K_per_s = kt(0);
+    out.T_s = kt(1);
+  }
+  return out;
+}
+
+}  // namespace glidekit::sim

@@ -1,0 +1,54 @@
+// The vehicle's yaw response to its steering input at a steady glide, for the heading
+// controller's gains (control/heading.hpp).
+//
+// (dynamics model, steady wings-level glide, steering) => linear lateral-directional model
+//   d/dt (v, p, r, phi) = A (v, p, r, phi) + b delta,   psi_dot = c (v, p, r, phi)
+// from central differences of the very right-hand side the simulator integrates (by the
+// symmetry of the glide about its vertical plane, the lateral states decouple from the
+// longitudinal ones to first order; Etkin & Reid 1996, "Dynamics of Flight", sec. 4.x; Graver
+// 2005, ch. 6 for gliders), and its first-order Nomoto fit T psi_ddot + psi_dot = K delta
+// (Nomoto et al. 1957; Fossen 2021, sec. 7.2) by least squares on the frequency response
+// G(jw) (1 + jw T) = K over a band around the closed-loop design frequency, which holds for a
+// stable or an unstable spiral mode alike.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+
+#include "glidekit/analysis/steady_glide.hpp"
+#include "glidekit/control/heading.hpp"
+#include "glidekit/dynamics/model.hpp"
+#include "glidekit/dynamics/state.hpp"
+
+namespace glidekit::sim {
+
+/// A steady glide as a 6-DOF state (heading 0, at depth_m) with the inputs that hold it.
+struct SteadyPoint {
+  dynamics::StateVector x = dynamics::StateVector::Zero();
+  dynamics::Inputs u;
+};
+
+/// The steady glide `g` (from analysis::SteadyGlide) as a state; nullopt when infeasible.
+std::optional<SteadyPoint> steady_point(const analysis::GlideSolution& g, double depth_m);
+
+struct LateralModel {
+  Eigen::Matrix4d A = Eigen::Matrix4d::Zero();  // over (v, p, r, phi)
+  Eigen::Vector4d b = Eigen::Vector4d::Zero();  // per rad of steering (actuator sign)
+  Eigen::RowVector4d c = Eigen::RowVector4d::Zero();  // psi_dot
+};
+
+/// Linearize the lateral dynamics at `s` for the steering input (rudder: actuator sign,
+/// positive to starboard, `rudder_to_hydro` maps it onto the hydro sign; roll: the battery).
+LateralModel linearize_lateral(const dynamics::Model& dm, const SteadyPoint& s,
+                               vehicle::Steering steering, double rudder_to_hydro);
+
+/// The largest |lambda| over the eigenvalues of the 6-DOF linearized at `s` (over nu, roll and
+/// pitch; position and heading do not enter the forces), 1/s: the fastest mode, which bounds
+/// an explicit integrator's step (RK4 is stable for |lambda h| up to about 2.8 on the real and
+/// the imaginary axis; Hairer & Wanner 1996, "Solving ODEs II", sec. IV.2).
+double fastest_mode_rate(const dynamics::Model& dm, const SteadyPoint& s);
+
+/// The Nomoto (K, T) that fits the model's psi_dot / delta response over [w/4, 4 w].
+control::Nomoto fit_nomoto(const LateralModel& lm, double omega_n_rad_s);
+
+}  // namespace glidekit::sim
