@@ -10,7 +10,7 @@ glidekit_test(analysis  DEPS glidekit::analysis yaml-cpp)
 glidekit_test(actuators DEPS glidekit::actuators)
 glidekit_test(control   DEPS glidekit::control)
 glidekit_test(dynamics  DEPS glidekit::dynamics)
-glidekit_test(sim       DEPS glidekit::sim)
+glidekit_test(sim       DEPS glidekit::sim yaml-cpp)
 glidekit_test(io        DEPS glidekit::io)
 glidekit_test(study     DEPS glidekit::study)
 # CLI tests run the real binary.
