@@ -3,7 +3,7 @@
 //   glidekit steady [RUN.yaml | --vehicle NAME|FILE] [--set ...]
 //       (--net-mass-kg M | --net-buoyancy-pct P | --net-volume-cc V)
 //       (--pitch-deg THETA | --glide-angle-deg XI | --optimize horizontal-speed)
-//       [--both] [--density-kg-m3 RHO] [--json]
+//       [--rudder-deg DELTA] [--roll-deg PHI_MM] [--both] [--density-kg-m3 RHO] [--json]
 //   glidekit steady ... --speed-m-s V --glide-angle-deg XI [--both]      (the inverse)
 //
 // Every value option takes a comma-separated list; the rows are every combination. Signs:
@@ -12,7 +12,9 @@
 // the total weight"), --net-volume-cc the volume of water the net mass weighs (m0 = rho V).
 // --both adds the mirrored row of each (net mass and angles negated). Density: --density-kg-m3,
 // else the run's ocean surface density when a run file with an ocean section is given, else
-// 1025 kg/m^3 (the output says which).
+// 1025 kg/m^3 (the output says which). --rudder-deg / --roll-deg turn each glide into the
+// steady spiral (sim/steady_turn) at that rudder or battery roll angle, with the glide's engine
+// volume and moving-mass trim held: the rows get turn rate, radius, bank and sideslip.
 #include <fmt/format.h>
 
 #include <iostream>
@@ -52,9 +54,14 @@ void print_table(const json& d) {
                              d["shallowest_climb_deg"].get<double>());
   std::cout
       << "angles negative diving; vertical speed negative diving; net mass positive sinks\n\n";
-  std::cout << fmt::format("{:>10} {:>7} {:>8} {:>8} {:>8} {:>7} {:>8} {:>8} {:>9} {:>8}\n",
+  const bool turning = d.value("turning", false);
+  std::cout << fmt::format("{:>10} {:>7} {:>8} {:>8} {:>8} {:>7} {:>8} {:>8} {:>9} {:>8}",
                            "m0 [kg]", "m0 [%]", "V [m/s]", "Vh [m/s]", "Vz [m/s]", "a [deg]",
                            "th [deg]", "xi [deg]", "x_mm [m]", "dV [cc]");
+  if (turning)
+    std::cout << fmt::format(" {:>8} {:>8} {:>8} {:>8} {:>9} {:>8}", "dr [deg]", "mr [deg]",
+                             "ph [deg]", "b [deg]", "r [deg/s]", "R [m]");
+  std::cout << "\n";
   for (const json& r : d["rows"]) {
     const json& q = r["request"];
     const std::string mode = q["mode"].get<std::string>();
@@ -68,17 +75,32 @@ void print_table(const json& d) {
                             : mode == "glide-angle"
                                 ? fmt::format("glide {} deg", number(q["glide_angle_deg"]))
                                 : std::string("best horizontal speed"));
-      std::cout << fmt::format("  infeasible: {}: {}\n", asked, r["reason"].get<std::string>());
+      const std::string turn =
+          q.contains("rudder_deg")
+              ? fmt::format(", rudder {} deg, battery roll {} deg", number(q["rudder_deg"]),
+                            number(q["battery_roll_deg"]))
+              : std::string();
+      std::cout << fmt::format("  infeasible: {}{}: {}\n", asked, turn,
+                               r["reason"].get<std::string>());
       continue;
     }
     const json& x = r["moving_mass_position_m"];
     const std::string xs = x.is_null() ? "        -" : fmt::format("{:9.4f}", x.get<double>());
     const double m0 = r["net_mass_kg"].get<double>();
     std::cout << fmt::format(
-        "{:10.4f} {:7.2f} {:8.4f} {:8.4f} {:8.4f} {:7.3f} {:8.3f} {:8.3f} {} {:8.1f}\n", m0,
+        "{:10.4f} {:7.2f} {:8.4f} {:8.4f} {:8.4f} {:7.3f} {:8.3f} {:8.3f} {} {:8.1f}", m0,
         100.0 * m0 / mass, number(r["speed_m_s"]), number(r["horizontal_speed_m_s"]),
         number(r["vertical_speed_m_s"]), number(r["angle_of_attack_deg"]), number(r["pitch_deg"]),
         number(r["glide_angle_deg"]), xs, number(r["engine_volume_cc"]));
+    if (turning) {
+      const json& R = r["turn_radius_m"];
+      std::cout << fmt::format(
+          " {:8.2f} {:7.2f} {:8.3f} {:8.3f} {:9.4f} {}", number(q["rudder_deg"]),
+          number(q["battery_roll_deg"]), number(r["roll_deg"]), number(r["sideslip_deg"]),
+          number(r["turn_rate_deg_s"]),
+          R.is_null() ? std::string("       -") : fmt::format("{:8.2f}", R.get<double>()));
+    }
+    std::cout << "\n";
   }
 }
 
@@ -124,6 +146,13 @@ const bool registered = register_command(
        sub.add_option("--speed-m-s", o->q.speed_m_s,
                       "Speed through the water, m/s, for the inverse (with --glide-angle-deg); "
                       "list")
+           ->delimiter(',');
+       sub.add_option("--rudder-deg", o->q.rudder_deg,
+                      "Steady turn: rudder angle, deg (positive turns to starboard); list")
+           ->delimiter(',');
+       sub.add_option("--roll-deg", o->q.roll_deg,
+                      "Steady turn: moving-mass (battery) roll angle, deg (positive to "
+                      "starboard); list")
            ->delimiter(',');
        sub.add_flag("--both", o->q.both,
                     "Also give the mirrored row (net mass and angles negated)");

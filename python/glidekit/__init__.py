@@ -153,18 +153,23 @@ def steady(run: Run | str | dict | None = None, *, vehicle: str | None = None,
            sets: Iterable[str] = (), net_mass_kg: Any = None, net_buoyancy_pct: Any = None,
            net_volume_cc: Any = None, pitch_deg: Any = None, glide_angle_deg: Any = None,
            speed_m_s: Any = None, optimize: str | bool | None = None, both: bool = False,
-           density_kg_m3: float | None = None, full: bool = False) -> list[dict] | dict:
+           density_kg_m3: float | None = None, rudder_deg: Any = None, roll_deg: Any = None,
+           full: bool = False) -> list[dict] | dict:
     """Steady glides, as ``glidekit steady ... --json``: one row per combination of the net
     buoyancy values (net_mass_kg, net_buoyancy_pct or net_volume_cc; scalars or lists) and the
     angle rule (pitch_deg, glide_angle_deg, or optimize="horizontal-speed"), or the inverse
-    (speed_m_s with glide_angle_deg). Returns the rows (list of dicts); full=True returns the
-    whole document (vehicle, density, shallowest glide angles, rows)."""
+    (speed_m_s with glide_angle_deg). rudder_deg (positive to starboard) and roll_deg (the
+    moving mass's roll angle) make each row the steady turn from that glide, with
+    turn_rate_deg_s, turn_radius_m, roll_deg and sideslip_deg. Returns the rows (list of
+    dicts); full=True returns the whole document (vehicle, density, shallowest glide angles,
+    rows)."""
     if optimize is True:
         optimize = "horizontal-speed"
     doc = _glidekit.steady(_run_arg(run), vehicle or "", _as_sets(sets), _floats(net_mass_kg),
                            _floats(net_buoyancy_pct), _floats(net_volume_cc), _floats(pitch_deg),
                            _floats(glide_angle_deg), _floats(speed_m_s), optimize or "",
-                           bool(both), None if density_kg_m3 is None else float(density_kg_m3))
+                           bool(both), None if density_kg_m3 is None else float(density_kg_m3),
+                           _floats(rudder_deg), _floats(roll_deg))
     return doc if full else doc["rows"]
 
 

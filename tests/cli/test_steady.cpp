@@ -127,5 +127,56 @@ TEST(CliSteady, TextTable) {
   EXPECT_NE(r.out.find("--density-kg-m3"), std::string::npos) << r.out;
 }
 
+TEST(CliSteady, TurnKeysAndSigns) {
+  const nlohmann::json rows =
+      rows_of("--vehicle east-sea-60kg --net-buoyancy-pct 1 --pitch-deg -35 --rudder-deg 0,10,-10");
+  ASSERT_EQ(rows.size(), 3u);
+  for (const auto& row : rows) {
+    ASSERT_TRUE(row.at("feasible").get<bool>()) << row.dump();
+    for (const char* key : {"turn_rate_deg_s", "turn_radius_m", "roll_deg", "sideslip_deg",
+                            "speed_m_s", "pitch_deg", "angle_of_attack_deg", "net_mass_kg"})
+      EXPECT_TRUE(row.contains(key)) << key << " " << row.dump();
+  }
+  // Rudder 0: the wings-level glide, not turning.
+  EXPECT_EQ(rows[0].at("turn_rate_deg_s").get<double>(), 0.0);
+  EXPECT_TRUE(rows[0].at("turn_radius_m").is_null());
+  EXPECT_NEAR(rows[0].at("pitch_deg").get<double>(), -35.0, 1e-9);
+  // Positive rudder turns to starboard (turn rate > 0), the nose inside the turn (sideslip < 0).
+  const nlohmann::json& p = rows[1];
+  const nlohmann::json& m = rows[2];
+  EXPECT_GT(p.at("turn_rate_deg_s").get<double>(), 0.0);
+  EXPECT_LT(p.at("sideslip_deg").get<double>(), 0.0);
+  EXPECT_GT(p.at("turn_radius_m").get<double>(), 0.0);
+  EXPECT_NEAR(m.at("turn_rate_deg_s").get<double>(), -p.at("turn_rate_deg_s").get<double>(), 1e-9);
+  EXPECT_NEAR(m.at("roll_deg").get<double>(), -p.at("roll_deg").get<double>(), 1e-9);
+  EXPECT_NEAR(m.at("turn_radius_m").get<double>(), p.at("turn_radius_m").get<double>(), 1e-9);
+  EXPECT_DOUBLE_EQ(p.at("request").at("rudder_deg").get<double>(), 10.0);
+  // The text table gets the turn columns.
+  const testing::CliResult t = run_glidekit(
+      "steady --vehicle east-sea-60kg --net-buoyancy-pct 1 --pitch-deg -35 --rudder-deg 10");
+  ASSERT_EQ(t.exit_code, 0) << t.err;
+  EXPECT_NE(t.out.find("r [deg/s]"), std::string::npos) << t.out;
+}
+
+TEST(CliSteady, TurnRequestsTheVehicleCannotSetExitTwo) {
+  // east-sea-60kg's battery does not roll; its rudder stops at 30 deg.
+  const testing::CliResult roll = run_glidekit(
+      "steady --vehicle east-sea-60kg --net-buoyancy-pct 1 --pitch-deg -35 --roll-deg 10");
+  EXPECT_EQ(roll.exit_code, 2);
+  EXPECT_NE(roll.err.find("--roll-deg"), std::string::npos) << roll.err;
+  EXPECT_EQ(
+      run_glidekit(
+          "steady --vehicle east-sea-60kg --net-buoyancy-pct 1 --pitch-deg -35 --rudder-deg 40")
+          .exit_code,
+      2);
+  // remus100 has no moving mass: an infeasible row with the reason, never NaN.
+  const nlohmann::json rows =
+      rows_of("--vehicle remus100 --net-buoyancy-pct 1 --pitch-deg -35 --rudder-deg 10");
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_FALSE(rows[0].at("feasible").get<bool>());
+  EXPECT_TRUE(rows[0].at("turn_rate_deg_s").is_null());
+  EXPECT_NE(rows[0].at("reason").get<std::string>().find("moving mass"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace glidekit

@@ -117,6 +117,20 @@ def test_steady_matches_the_cli(cli):
                  "--glide-angle-deg", "-30")["rows"]
 
 
+def test_steady_turn_matches_the_cli(cli):
+    rows = glidekit.steady(vehicle="east-sea-60kg", net_buoyancy_pct=1, pitch_deg=-35,
+                           rudder_deg=[10, -10])
+    assert rows == cli.json("steady", "--vehicle", "east-sea-60kg", "--net-buoyancy-pct", "1",
+                            "--pitch-deg", "-35", "--rudder-deg", "10,-10")["rows"]
+    assert rows[0]["turn_rate_deg_s"] > 0 > rows[1]["turn_rate_deg_s"]
+    assert rows[0]["turn_radius_m"] > 0 and "sideslip_deg" in rows[0]
+    msg = cli.error("steady", "--vehicle", "east-sea-60kg", "--net-buoyancy-pct", "1",
+                    "--pitch-deg", "-35", "--roll-deg", "10")
+    with pytest.raises(glidekit.InputError) as e:
+        glidekit.steady(vehicle="east-sea-60kg", net_buoyancy_pct=1, pitch_deg=-35, roll_deg=10)
+    assert str(e.value) == msg
+
+
 def test_steady_request_errors_match_the_cli(cli):
     msg = cli.error("steady", "--vehicle", "east-sea-60kg", "--net-mass-kg", "0.3")
     with pytest.raises(glidekit.InputError) as e:

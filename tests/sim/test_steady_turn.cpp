@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -103,6 +104,7 @@ TEST(SteadyTurn, MirroredRuddersGiveMirroredTurns) {
 // settles into is the spiral.
 struct Settled {
   double speed, turn_rate, roll, sideslip, pitch;
+  double track_radius;  // half the north extent of the track over the last full turns
 };
 
 Settled integrate(const Builtin& b, const TurnSolution& t, const analysis::GlideSolution& g,
@@ -131,6 +133,9 @@ Settled integrate(const Builtin& b, const TurnSolution& t, const analysis::Glide
   const double dt = 0.1;
   dynamics::StateVector k1, k2, k3, k4;
   const int n = static_cast<int>(duration_s / dt);
+  // The last 200 s (several turns at >= 2 deg/s) give the circle the track draws.
+  const int track_from = n - static_cast<int>(200.0 / dt);
+  double north_min = 1e300, north_max = -1e300;
   for (int i = 0; i < n; ++i) {
     const double t0 = i * dt;
     dynamics::rhs(m, d, t0, x, u, k1);
@@ -139,13 +144,17 @@ Settled integrate(const Builtin& b, const TurnSolution& t, const analysis::Glide
     dynamics::rhs(m, d, t0 + dt, x + dt * k3, u, k4);
     x += dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
     dynamics::normalize_quaternion(x);
+    if (i >= track_from) {
+      north_min = std::min(north_min, x[dynamics::kPos]);
+      north_max = std::max(north_max, x[dynamics::kPos]);
+    }
   }
   const Vector6 v = dynamics::velocity(x);
   const Vector3 e = dynamics::euler_from_quaternion(dynamics::attitude(x));
   // psi_dot from omega_b (Fossen 2021, eq. 2.41): (q sin(phi) + r cos(phi)) / cos(theta).
   const double psi_dot = (v[4] * std::sin(e[0]) + v[5] * std::cos(e[0])) / std::cos(e[1]);
   const double V = v.head<3>().norm();
-  return {V, psi_dot, e[0], std::asin(v[1] / V), e[1]};
+  return {V, psi_dot, e[0], std::asin(v[1] / V), e[1], 0.5 * (north_max - north_min)};
 }
 
 TEST(SteadyTurn, SixDofConvergesToTheSpiral) {
@@ -159,15 +168,20 @@ TEST(SteadyTurn, SixDofConvergesToTheSpiral) {
       const Settled s = integrate(b, t, g, rudder, 1200.0);
       std::printf(
           "east-sea-60kg %+.0f %% pitch %+.0f rudder %4.1f: spiral V %.4f psi_dot %.4f deg/s roll "
-          "%.3f beta %.3f | 6-DOF V %.4f psi_dot %.4f roll %.3f beta %.3f\n",
+          "%.3f beta %.3f R %.3f m | 6-DOF V %.4f psi_dot %.4f roll %.3f beta %.3f track R %.3f "
+          "m\n",
           pct, pitch, rudder, t.speed_m_s, t.turn_rate_rad_s / kDeg, t.roll_rad / kDeg,
-          t.sideslip_rad / kDeg, s.speed, s.turn_rate / kDeg, s.roll / kDeg, s.sideslip / kDeg);
+          t.sideslip_rad / kDeg, *t.turn_radius_m, s.speed, s.turn_rate / kDeg, s.roll / kDeg,
+          s.sideslip / kDeg, s.track_radius);
       const std::string what = fmt::format("pct {} rudder {}", pct, rudder);
       expect_rel(s.speed, t.speed_m_s, 0.02, what + " speed");
       expect_rel(s.turn_rate, t.turn_rate_rad_s, 0.02, what + " turn rate");
       expect_rel(s.roll, t.roll_rad, 0.02, what + " roll");
       expect_rel(s.sideslip, t.sideslip_rad, 0.02, what + " sideslip");
       expect_rel(s.pitch, t.pitch_rad, 0.02, what + " pitch");
+      // The circle the 6-DOF's track draws has the spiral's radius V_h / |psi_dot|.
+      ASSERT_TRUE(t.turn_radius_m.has_value());
+      expect_rel(s.track_radius, *t.turn_radius_m, 0.02, what + " track radius");
     }
   }
 }
@@ -219,6 +233,38 @@ TEST(SteadyTurn, RequestsTheVehicleCannotFly) {
   EXPECT_FALSE(ts.feasible);
   EXPECT_FALSE(ts.reason.empty());
   std::printf("slocum-like rudder 10: %s\n", ts.reason.c_str());
+}
+
+}  // namespace
+}  // namespace glidekit::sim
+namespace glidekit::sim {
+namespace {
+
+TEST(SteadyTurn, RadiusIsMetresAndShrinksWithRudder) {
+  // Plausibility: a 1.8 m glider's turn is metres to hundreds of metres, not centimetres or
+  // kilometres, and more rudder turns tighter and slower (the turn's drag). east-sea-60kg's
+  // prestero model gives 1-1.5 m at 10-20 deg (docs/hydrodynamics.md, "Steady turns": its
+  // yaw is nearly neutrally stable, so the radius is small; a vehicle question, not the
+  // solver's: the 6-DOF test above flies the same circles).
+  const Builtin b = load("east-sea-60kg");
+  const analysis::GlideSolution g = glide(b, 1.0, -35.0);
+  ASSERT_TRUE(g.feasible) << g.reason;
+  double last_radius = 1e300, last_rate = 0, last_speed = 1e300;
+  for (const double rudder : {1.0, 5.0, 10.0, 20.0}) {
+    const TurnSolution t = turn(b, g, rudder);
+    ASSERT_TRUE(t.feasible && t.turn_radius_m) << t.reason;
+    std::printf(
+        "east-sea-60kg 1 %% pitch -35 rudder %4.1f deg: radius %.2f m, %.2f deg/s, "
+        "V %.3f m/s, bank %.2f deg, sideslip %.2f deg\n",
+        rudder, *t.turn_radius_m, t.turn_rate_rad_s / kDeg, t.speed_m_s, t.roll_rad / kDeg,
+        t.sideslip_rad / kDeg);
+    EXPECT_GT(*t.turn_radius_m, 0.5);
+    EXPECT_LT(*t.turn_radius_m, 500.0);
+    EXPECT_LT(*t.turn_radius_m, last_radius);
+    EXPECT_GT(t.turn_rate_rad_s, last_rate);
+    EXPECT_LT(t.speed_m_s, last_speed);
+    last_radius = *t.turn_radius_m, last_rate = t.turn_rate_rad_s, last_speed = t.speed_m_s;
+  }
 }
 
 }  // namespace

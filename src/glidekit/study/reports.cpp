@@ -15,6 +15,7 @@
 #include "glidekit/hydro/hydro_schema.hpp"
 #include "glidekit/io/ocean_config.hpp"
 #include "glidekit/ocean/seawater.hpp"
+#include "glidekit/sim/steady_turn.hpp"
 #include "glidekit/vehicle/vehicle_schema.hpp"
 
 namespace glidekit::study {
@@ -125,6 +126,8 @@ struct Row {
   double angle_deg = 0;
   double speed_m_s = 0;
   analysis::GlideSolution sol;
+  std::optional<double> rudder_deg, roll_deg;  // a turn was requested
+  std::optional<sim::TurnSolution> turn;
 };
 
 void count_one(int given, const char* what) {
@@ -133,6 +136,29 @@ void count_one(int given, const char* what) {
 
 json num(double x, bool ok) {
   return ok ? json(x) : json(nullptr);
+}
+
+// A steady spiral's row: the wings-level keys (of the spiral) and the turn's.
+json turn_json(const sim::TurnSolution& t) {
+  const bool ok = t.feasible;
+  json j;
+  j["feasible"] = ok;
+  if (!ok) j["reason"] = t.reason;
+  j["speed_m_s"] = num(t.speed_m_s, ok);
+  j["horizontal_speed_m_s"] = num(t.horizontal_speed_m_s, ok);
+  j["vertical_speed_m_s"] = num(t.vertical_speed_m_s, ok);
+  j["angle_of_attack_deg"] = num(t.angle_of_attack_rad * kRadToDeg, ok);
+  j["pitch_deg"] = num(t.pitch_rad * kRadToDeg, ok);
+  j["glide_angle_deg"] = num(t.glide_angle_rad * kRadToDeg, ok);
+  j["net_mass_kg"] = num(t.net_mass_kg, ok);
+  j["moving_mass_position_m"] =
+      ok && t.moving_mass_position_m ? json(*t.moving_mass_position_m) : json(nullptr);
+  j["engine_volume_cc"] = num(t.engine_volume_m3 * 1e6, ok);
+  j["turn_rate_deg_s"] = num(t.turn_rate_rad_s * kRadToDeg, ok);
+  j["turn_radius_m"] = ok && t.turn_radius_m ? json(*t.turn_radius_m) : json(nullptr);
+  j["roll_deg"] = num(t.roll_rad * kRadToDeg, ok);
+  j["sideslip_deg"] = num(t.sideslip_rad * kRadToDeg, ok);
+  return j;
 }
 
 json row_json(const Row& r) {
@@ -147,6 +173,13 @@ json row_json(const Row& r) {
     req["net_mass_kg"] = r.net_mass_kg;
     if (r.mode == "pitch") req["pitch_deg"] = r.angle_deg;
     if (r.mode == "glide-angle") req["glide_angle_deg"] = r.angle_deg;
+  }
+  if (r.turn) {
+    req["rudder_deg"] = *r.rudder_deg;
+    req["battery_roll_deg"] = *r.roll_deg;
+    j = turn_json(*r.turn);
+    j["request"] = req;
+    return j;
   }
   j["request"] = req;
   j["feasible"] = ok;
@@ -219,6 +252,11 @@ json steady_doc(const io::RunTree& tree, bool vehicle_only, const SteadyRequest&
   for (const double p : o.net_buoyancy_pct) m0s.push_back(0.01 * p * mass);
   for (const double cc : o.net_volume_cc) m0s.push_back(rho * cc * 1e-6);
 
+  const bool turning = !o.rudder_deg.empty() || !o.roll_deg.empty();
+  const std::vector<double> rudders =
+      o.rudder_deg.empty() ? std::vector<double>{0.0} : o.rudder_deg;
+  const std::vector<double> rolls = o.roll_deg.empty() ? std::vector<double>{0.0} : o.roll_deg;
+
   std::vector<Row> rows;
   const auto add = [&](Row r, double mirror) {
     r.net_mass_kg *= mirror;
@@ -232,7 +270,27 @@ json steady_doc(const io::RunTree& tree, bool vehicle_only, const SteadyRequest&
       r.sol = solver.from_net_mass_and_glide_angle(r.net_mass_kg, a);
     else
       r.sol = solver.max_horizontal_speed(r.net_mass_kg);
-    rows.push_back(std::move(r));
+    if (!turning) {
+      rows.push_back(std::move(r));
+      return;
+    }
+    // Steady spirals from this glide: its engine volume and moving-mass trim held, each
+    // rudder and roll angle (sim/steady_turn).
+    for (const double rudder : rudders)
+      for (const double roll : rolls) {
+        Row t = r;
+        t.rudder_deg = rudder;
+        t.roll_deg = roll;
+        sim::TurnRequest tq;
+        tq.vehicle = &v;
+        tq.hydro = model.get();
+        tq.density_kg_m3 = rho;
+        tq.glide = r.sol;
+        tq.rudder_rad = rudder * kDegToRad;
+        tq.roll_rad = roll * kDegToRad;
+        t.turn = sim::solve_turn(tq);
+        rows.push_back(std::move(t));
+      }
   };
   const auto add_both = [&](const Row& r) {
     add(r, 1.0);
@@ -240,12 +298,13 @@ json steady_doc(const io::RunTree& tree, bool vehicle_only, const SteadyRequest&
   };
   if (inverse) {
     for (const double V : o.speed_m_s)
-      for (const double xi : o.glide_angle_deg) add_both({"inverse", 0, xi, V, {}});
+      for (const double xi : o.glide_angle_deg) add_both({"inverse", 0, xi, V, {}, {}, {}, {}});
   } else {
     for (const double m0 : m0s) {
-      if (!o.optimize.empty()) add_both({"horizontal-speed", m0, 0, 0, {}});
-      for (const double th : o.pitch_deg) add_both({"pitch", m0, th, 0, {}});
-      for (const double xi : o.glide_angle_deg) add_both({"glide-angle", m0, xi, 0, {}});
+      if (!o.optimize.empty()) add_both({"horizontal-speed", m0, 0, 0, {}, {}, {}, {}});
+      for (const double th : o.pitch_deg) add_both({"pitch", m0, th, 0, {}, {}, {}, {}});
+      for (const double xi : o.glide_angle_deg)
+        add_both({"glide-angle", m0, xi, 0, {}, {}, {}, {}});
     }
   }
   const analysis::ShallowestGlide dive = solver.shallowest_glide(analysis::Direction::Dive);
@@ -257,6 +316,7 @@ json steady_doc(const io::RunTree& tree, bool vehicle_only, const SteadyRequest&
   doc["mass_kg"] = mass;
   doc["density_kg_m3"] = rho;
   doc["density_source"] = rho_source;
+  doc["turning"] = turning;
   doc["shallowest_dive_deg"] = num(dive.glide_angle_rad * kRadToDeg, dive.feasible);
   doc["shallowest_climb_deg"] = num(climb.glide_angle_rad * kRadToDeg, climb.feasible);
   json arr = json::array();

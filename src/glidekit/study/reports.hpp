@@ -28,10 +28,15 @@ struct SteadyRequest {
   std::string optimize;  // "" or "horizontal-speed"
   bool both = false;     // also the mirrored rows
   std::optional<double> density_kg_m3;
+  /// Steady turns (sim/steady_turn): rudder (actuator sign, positive to starboard) and
+  /// moving-mass roll angles, deg; each combination with each glide. Empty: wings level.
+  std::vector<double> rudder_deg, roll_deg;
 };
 /// The request's own consistency (before any run is loaded); InputError when inconsistent.
 void check_steady_request(const SteadyRequest& q);
-/// (vehicle [and ocean] sections, request) => one row per requested steady glide. The density
+/// (vehicle [and ocean] sections, request) => one row per requested steady glide (and per
+/// rudder and roll angle when a turn is requested: then the row is the steady spiral with
+/// turn_rate_deg_s, turn_radius_m, roll_deg and sideslip_deg). The density
 /// is the request's, else the run's ocean at the surface (unless `vehicle_only`), else 1025.
 nlohmann::json steady_doc(const io::RunTree& tree, bool vehicle_only, const SteadyRequest& q);
 
