@@ -38,7 +38,7 @@ TurnSolution infeasible(std::string reason) {
 
 // z = (u, v, w, phi, theta, psi_dot) => the state of a steady spiral at yaw 0: attitude
 // R(phi, theta, 0) and omega_b = psi_dot R^T e_3 (Fossen 2021, eq. 2.41 with
-// Theta_dot = (0, 0, psi_dot); Zhang et al. 2013, sec. 3).
+// Theta_dot = (0, 0, psi_dot); Zhang et al. 2013).
 dynamics::StateVector spiral_state(const Vector6& z) {
   const double phi = z[3], theta = z[4], psi_dot = z[5];
   dynamics::StateVector x = dynamics::StateVector::Zero();
@@ -55,8 +55,8 @@ struct Spiral {
   mutable dynamics::Data data;
   dynamics::Inputs inputs;
 
-  // F(z) = nu_dot of the 6-DOF right-hand side at the spiral state (Mahmoudian et al. 2010,
-  // sec. II: a steady turn is a relative equilibrium, nu_dot = 0).
+  // F(z) = nu_dot of the 6-DOF right-hand side at the spiral state (a steady turn is a
+  // relative equilibrium, nu_dot = 0: Mahmoudian et al. 2010).
   Vector6 residual(const Vector6& z) const {
     dynamics::StateVector x_dot;
     dynamics::rhs(model, data, 0.0, spiral_state(z), inputs, x_dot);

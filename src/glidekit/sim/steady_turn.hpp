@@ -5,10 +5,11 @@
 //     "Approximate analytical turning conditions for underwater gliders: implications for
 //     motion control and path planning", IEEE J. Oceanic Eng. 35(1): the steady turn as a
 //     relative equilibrium (constant body velocity, constant roll and pitch, constant turn
-//     rate about the vertical), sec. II-III.
-//   Zhang, Tan, Thon & Mazumder 2013: S. Zhang, X. Tan, R. Thon and S. Mazumder, "Spiraling
-//     motion of underwater gliders: modeling, analysis and experimental results", Ocean Eng.
-//     60: the steady spiral equations, omega_b = psi_dot R^T e_3 and their Newton solution.
+//     rate about the vertical).
+//   Zhang et al. 2013: S. Zhang, J. Yu, A. Zhang and F. Zhang, "Spiraling motion of underwater
+//     gliders: modeling, analysis, and experimental results", Ocean Eng. 60 (doi
+//     10.1016/j.oceaneng.2012.12.023): the spiral as an equilibrium of the dynamics, with
+//     omega_b = psi_dot R^T e_3, solved numerically.
 //   Fossen 2021: the equations of motion (dynamics/dynamics.hpp), Euler-angle kinematics
 //     (eq. 2.41: omega_b = T^-1(Theta) Theta_dot).
 //
