@@ -108,7 +108,7 @@ struct Settled {
 };
 
 Settled integrate(const Builtin& b, const TurnSolution& t, const analysis::GlideSolution& g,
-                  double rudder_deg, double duration_s) {
+                  double rudder_deg, double duration_s, double roll_deg = 0.0) {
   dynamics::Model m;
   m.vehicle = &b.v;
   m.hydro = b.h.get();
@@ -122,6 +122,7 @@ Settled integrate(const Builtin& b, const TurnSolution& t, const analysis::Glide
   u.engine_volume_m3 = t.engine_volume_m3;
   u.moving_mass_x_m = *t.moving_mass_position_m;
   u.rudder_rad = -rudder_deg * kDeg;  // sim::Model::rudder_to_hydro
+  u.moving_mass_roll_rad = roll_deg * kDeg;
   dynamics::StateVector x = dynamics::StateVector::Zero();
   x[dynamics::kPos + 2] = 500.0;
   dynamics::set_attitude(x, dynamics::quaternion_from_euler(0.0, g.pitch_rad, 0.0));
@@ -212,6 +213,13 @@ TEST(SteadyTurn, BatteryRollTurnsAndMirrors) {
   EXPECT_NEAR(m.turn_rate_rad_s, -p.turn_rate_rad_s, 1e-9 * std::abs(p.turn_rate_rad_s));
   EXPECT_NEAR(m.speed_m_s, p.speed_m_s, 1e-9 * p.speed_m_s);
   EXPECT_NE(p.turn_rate_rad_s, 0.0);
+  // The 6-DOF with the battery rolled flies the same turn (and the same direction).
+  const Settled st = integrate(b, p, g, 0.0, 1500.0, 20.0);
+  std::printf("6-DOF battery roll +20 deg: bank %.3f deg, turn %.4f deg/s\n", st.roll / kDeg,
+              st.turn_rate / kDeg);
+  expect_rel(st.turn_rate, p.turn_rate_rad_s, 0.02, "roll turn: turn rate");
+  expect_rel(st.roll, p.roll_rad, 0.02, "roll turn: bank");
+  expect_rel(st.speed, p.speed_m_s, 0.02, "roll turn: speed");
 }
 
 TEST(SteadyTurn, RequestsTheVehicleCannotFly) {
