@@ -239,8 +239,8 @@ TurnSolution solve_turn(const TurnRequest& q) {
       if (df < 1e-4)
         return infeasible(fmt::format(
             "no steady turn found beyond {:.3g} % of the way to rudder {:.2f} deg, roll {:.2f} "
-            "deg (Newton did not converge: |nu_dot| = {:.3g}); the hydrodynamic model may have "
-            "no lateral forces",
+            "deg (Newton did not converge: |nu_dot| = {:.3g}); the turn branch may end there "
+            "(a fold), or the hydrodynamic model may have no lateral forces",
             100.0 * f, deg(q.rudder_rad), deg(q.roll_rad), n.norm));
     }
   }

@@ -34,7 +34,6 @@
 // radius V_h / |psi_dot| (none when not turning).
 #pragma once
 
-#include <memory>
 #include <optional>
 #include <string>
 
