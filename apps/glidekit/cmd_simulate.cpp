@@ -73,8 +73,8 @@ int simulate(const Options& o) {
       fmt::print("  mean power: {:.3f} W; no endurance or range (the run did not fly them)\n",
                  s.mean_power_w);
     else
-      fmt::print("  mean power: {:.3f} W; endurance {:.1f} days; range {:.0f} km\n",
-                 s.mean_power_w, s.endurance_days, s.range_km);
+      fmt::print("  mean power: {:.3f} W; endurance {:.1f} days; range {:.0f} km\n", s.mean_power_w,
+                 s.endurance_days, s.range_km);
     for (const auto& p : written) fmt::print("  wrote {}\n", p.string());
   }
   if (s.failed) throw RunError(sim::failure_message(s));

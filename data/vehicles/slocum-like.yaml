@@ -52,3 +52,8 @@ hydro:
   K_M: -100
   K_Omega: -50
   added_mass_kg: [5, 60, 70]
+  # CHOICE: stall at 20 deg (the default is 15 deg): this laboratory set's shallowest glide is
+  # at alpha = sqrt(K_D0/K_D) = 16.8 deg (validation.md sec. 3), inside its own model. The
+  # lateral terms (K_beta, K_MR, K_MY, the rudder, the crossflow and the quadratic rotational
+  # damping) are not in the published set and come from the geometry (hydro_schema.hpp).
+  stall_deg: 20

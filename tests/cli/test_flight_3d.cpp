@@ -1,49 +1,244 @@
-// Flight in three dimensions: the same flight at every heading, steering, heading control.
+// Flight in three dimensions (issue "Flight at every heading"): the same flight at every
+// heading for every built-in glider, a current across the track, heading control that holds
+// and turns without a limit cycle across each vehicle's speed range, a start from rest that
+// stays physical, and runs that leave the envelope reporting no endurance.
 #include <gtest/gtest.h>
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
-#include <iostream>
 
-#include "glidekit/dynamics/dynamics.hpp"
 #include "glidekit/io/run_file.hpp"
 #include "glidekit/io/sim_config.hpp"
+#include "glidekit/io/sim_output.hpp"
 #include "glidekit/sim/simulator.hpp"
 #include "glidekit/sim/yaw_dynamics.hpp"
 
 namespace glidekit {
 namespace {
 
-/// A built-in vehicle in the default run's ocean, mission and settings.
-std::string run_of(const std::string& vehicle, const std::string& extra = "") {
-  return "vehicle: {builtin: " + vehicle +
-         "}\nocean: {builtin: east-sea-summer}\nmission: {builtin: default}\n"
-         "simulation: {builtin: default}\noutput: {builtin: default}\n" +
-         extra;
+// Every built-in vehicle that glides (remus100 is Prestero's AUV: no buoyancy engine and no
+// moving mass, so it has no yo-yo to fly; its coefficients are tested in tests/hydro).
+const std::vector<std::string> kGliders = {"east-sea-60kg", "slocum-like"};
+
+/// A built-in vehicle in the default run's ocean, mission and settings, plus `extra` YAML.
+std::string run_of(const std::string& vehicle, const std::string& mission = "{builtin: default}",
+                   const std::string& ocean = "{builtin: east-sea-summer}") {
+  return "vehicle: {builtin: " + vehicle + "}\nocean: " + ocean + "\nmission: " + mission +
+         "\nsimulation: {builtin: default}\noutput: {builtin: default}\n";
 }
 
-io::SimRun load(const std::string& text, std::vector<std::string> sets = {}) {
-  return io::read_sim_run(io::load_run_text(text, "<test>", sets));
-}
-
-TEST(Flight3D, Diagnostics) {
-  for (const char* v : {"east-sea-60kg", "slocum-like"}) {
-    io::SimRun r = load(run_of(v));
-    const sim::Model& m = r.model;
-    const analysis::SteadyGlide sg(*m.vehicle, m.hydro, 1025);
-    const double m0 = m.vehicle->mass_kg() - 1025 * (m.vehicle->displaced_volume_m3 - m.control.yoyo.engine_volume_m3);
-    const auto g = sg.from_net_mass_and_pitch(m0, -m.control.yoyo.pitch_rad);
-    const auto p = sim::steady_point(g, 100);
-    ASSERT_TRUE(p);
-    dynamics::Data d;
-    dynamics::StateVector xd;
-    dynamics::rhs(m.dyn, d, 0, p->x, p->u, xd);
-    std::cout << v << " V " << g.speed_m_s << " nu_dot " << xd.segment<6>(7).transpose() << "\n";
-    const auto lm = sim::linearize_lateral(m.dyn, *p, m.control.steering, m.rudder_to_hydro);
-    std::cout << "A\n" << lm.A << "\nb " << lm.b.transpose() << "\neig " << lm.A.eigenvalues().transpose() << "\n";
-    std::cout << "DC gain " << -(lm.c * lm.A.inverse() * lm.b) << "\n";
+struct Flight {
+  io::SimRun run;
+  sim::Data data;
+  sim::Summary summary;
+  std::size_t col(const char* name) const {
+    const auto it = std::find(data.columns.begin(), data.columns.end(), name);
+    EXPECT_NE(it, data.columns.end()) << name;
+    return static_cast<std::size_t>(it - data.columns.begin());
   }
+  std::size_t rows() const { return data.rows.size() / data.columns.size(); }
+  double at(std::size_t row, std::size_t c) const {
+    return data.rows[row * data.columns.size() + c];
+  }
+};
+
+Flight fly(const std::string& text, const std::vector<std::string>& sets) {
+  Flight f{io::read_sim_run(io::load_run_text(text, "<test>", sets)), {}, {}};
+  sim::run(f.run.model, f.data);
+  f.summary = sim::summarize(f.run.model, f.data);
+  return f;
+}
+
+void expect_rel(double a, double b, double rel, const std::string& what) {
+  EXPECT_LE(std::abs(a - b), rel * std::max(std::abs(b), 1e-9)) << what << ": " << a << " vs " << b;
+}
+
+TEST(Flight3D, SameFlightAtEveryHeadingForEveryGlider) {
+  for (const std::string& v : kGliders) {
+    const Flight ref = fly(run_of(v), {"mission.yoyo.cycles=3", "mission.heading_deg=0"});
+    ASSERT_FALSE(ref.data.failed) << v << ": " << ref.data.end_reason;
+    const std::size_t cn = ref.col("north_m"), ce = ref.col("east_m"), cz = ref.col("depth_m");
+    for (const double psi_deg : {0.001, 30.0, 45.0, 90.0, 135.0, 225.0, 315.0}) {
+      const std::string label = v + " at " + std::to_string(psi_deg) + " deg";
+      const Flight f = fly(
+          run_of(v), {"mission.yoyo.cycles=3", "mission.heading_deg=" + std::to_string(psi_deg)});
+      ASSERT_FALSE(f.data.failed) << label << ": " << f.data.end_reason;
+      const sim::Summary &a = f.summary, &b = ref.summary;
+      expect_rel(a.mean_horizontal_speed_m_s, b.mean_horizontal_speed_m_s, 0.005, label + " speed");
+      expect_rel(a.energy_per_cycle_j, b.energy_per_cycle_j, 0.005, label + " energy");
+      expect_rel(a.cycle_duration_s, b.cycle_duration_s, 0.005, label + " cycle time");
+      for (std::size_t k = 0; k < actuators::kConsumerCount; ++k)
+        EXPECT_NEAR(a.energy_per_cycle_by_consumer_j[k], b.energy_per_cycle_by_consumer_j[k],
+                    0.005 * b.energy_per_cycle_j)
+            << label << " consumer " << k;
+      // The track is the heading-0 track turned by psi: under 1 m per km flown.
+      ASSERT_EQ(f.rows(), ref.rows()) << label;
+      const double c = std::cos(psi_deg * kDegToRad), s = std::sin(psi_deg * kDegToRad);
+      double worst = 0, flown = 0;
+      for (std::size_t i = 0; i < f.rows(); ++i) {
+        const double n0 = ref.at(i, cn), e0 = ref.at(i, ce);
+        const double dn = f.at(i, cn) - (c * n0 - s * e0), de = f.at(i, ce) - (s * n0 + c * e0);
+        worst = std::max({worst, std::hypot(dn, de), std::abs(f.at(i, cz) - ref.at(i, cz))});
+        flown = std::max(flown, std::hypot(n0, e0));
+      }
+      EXPECT_LT(worst, 1.0 * flown / 1000.0) << label << " (flown " << flown << " m)";
+    }
+  }
+}
+
+TEST(Flight3D, CurrentAcrossTheTrackAddsItsDrift) {
+  // A uniform current at 90 deg to the heading: the track is the still-water track plus v_c t
+  // (Galilean invariance off the axis; uniform water so that nothing but the current differs).
+  for (const std::string& v : kGliders) {
+    const std::string still = run_of(v, "{builtin: default}", "{builtin: uniform}");
+    const std::vector<std::string> sets = {"mission.yoyo.cycles=2", "mission.heading_deg=30"};
+    const Flight a = fly(still, sets);
+    std::vector<std::string> sets_c = sets;
+    sets_c.push_back("ocean.current.type=uniform");
+    sets_c.push_back("ocean.current.speed_m_s=0.2");
+    sets_c.push_back("ocean.current.direction_deg=120");
+    const Flight b = fly(still, sets_c);
+    ASSERT_FALSE(a.data.failed) << a.data.end_reason;
+    ASSERT_FALSE(b.data.failed) << b.data.end_reason;
+    ASSERT_EQ(a.rows(), b.rows());
+    const std::size_t ct = a.col("time_s"), cn = a.col("north_m"), ce = a.col("east_m");
+    const double vn = 0.2 * std::cos(120 * kDegToRad), ve = 0.2 * std::sin(120 * kDegToRad);
+    double worst = 0;
+    for (std::size_t i = 0; i < a.rows(); ++i) {
+      const double t = a.at(i, ct);
+      worst = std::max(worst, std::hypot(b.at(i, cn) - a.at(i, cn) - vn * t,
+                                         b.at(i, ce) - a.at(i, ce) - ve * t));
+    }
+    EXPECT_LT(worst, 0.05) << v;
+    EXPECT_NEAR(b.summary.mean_horizontal_speed_m_s, a.summary.mean_horizontal_speed_m_s,
+                1e-4 * a.summary.mean_horizontal_speed_m_s)
+        << v;
+  }
+}
+
+/// Heading error and steering reversals over the mid-glide rows of a flight after t0.
+struct HeadingStats {
+  double worst_error_deg = 0;
+  int reversals = 0;
+  long samples = 0;
+};
+
+HeadingStats heading_stats(const Flight& f, double target_deg, double t0_s) {
+  HeadingStats h;
+  const std::size_t ct = f.col("time_s"), cy = f.col("yaw_deg"), cz = f.col("depth_m");
+  const std::size_t cr = f.run.model.control.steering == vehicle::Steering::roll
+                             ? f.col("battery_roll_deg")
+                             : f.col("rudder_deg");
+  const auto& y = f.run.model.control.yoyo;
+  const double lo = y.climb_depth_m + 0.25 * (y.dive_depth_m - y.climb_depth_m);
+  const double hi = y.dive_depth_m - 0.25 * (y.dive_depth_m - y.climb_depth_m);
+  double last = 0, last_sign = 0;
+  for (std::size_t i = 0; i < f.rows(); ++i) {
+    if (f.at(i, ct) < t0_s) continue;
+    const double d = f.at(i, cr) - last;
+    last = f.at(i, cr);
+    const double sign = d > 0.05 ? 1 : d < -0.05 ? -1 : 0;  // steps above 0.05 deg
+    if (sign != 0 && last_sign != 0 && sign != last_sign) ++h.reversals;
+    if (sign != 0) last_sign = sign;
+    if (f.at(i, cz) < lo || f.at(i, cz) > hi) continue;  // mid-leg only
+    const double e = std::remainder(f.at(i, cy) - target_deg, 360.0);
+    h.worst_error_deg = std::max(h.worst_error_deg, std::abs(e));
+    ++h.samples;
+  }
+  return h;
+}
+
+TEST(Flight3D, HeadingHeldAndTurnsOf90And180WithoutLimitCycle) {
+  for (const std::string& v : kGliders) {
+    for (const double turn : {90.0, 180.0, -90.0}) {
+      const double target = 20.0 + turn;
+      const Flight f = fly(run_of(v), {"mission.yoyo.cycles=3", "simulation.initial_heading_deg=20",
+                                       "mission.heading_deg=" + std::to_string(target)});
+      const std::string label = v + " turning " + std::to_string(turn);
+      ASSERT_FALSE(f.data.failed) << label << ": " << f.data.end_reason;
+      // After the first glide the heading is held within +/-3 deg mid-leg.
+      const HeadingStats h = heading_stats(f, target, 600.0);
+      EXPECT_GT(h.samples, 200) << label;
+      EXPECT_LT(h.worst_error_deg, 3.0) << label;
+      // No chatter: a held heading moves the rudder rarely and without hunting.
+      EXPECT_LT(h.reversals, 40) << label;
+    }
+  }
+}
+
+TEST(Flight3D, NoLimitCycleOverEachGlidersSpeedRange) {
+  // The gains follow the vehicle's yaw dynamics at the speed it flies: from a third of the
+  // engine's stroke to all of it, and at a shallower pitch, the heading holds.
+  for (const std::string& v : kGliders) {
+    for (const double fraction : {0.35, 0.6, 1.0}) {
+      for (const double pitch : {20.0, 35.0}) {
+        const std::string label =
+            v + " fraction " + std::to_string(fraction) + " pitch " + std::to_string(pitch);
+        const Flight f = fly(
+            run_of(v),
+            {"mission.yoyo.cycles=2", "mission.heading_deg=60", "simulation.initial_heading_deg=0",
+             "mission.yoyo.buoyancy_fraction=" + std::to_string(fraction),
+             "mission.yoyo.pitch_deg=" + std::to_string(pitch), "mission.yoyo.climb_depth_m=30"});
+        if (f.data.failed) {
+          // A slow glide that cannot fly this band is not a heading question; say which.
+          ADD_FAILURE() << label << ": " << f.data.end_reason;
+          continue;
+        }
+        const HeadingStats h = heading_stats(f, 60.0, 0.5 * f.data.t_s);
+        EXPECT_LT(h.worst_error_deg, 3.0) << label;
+        EXPECT_LT(h.reversals, 30) << label;
+      }
+    }
+  }
+}
+
+TEST(Flight3D, DerivedGainsComeFromTheYawDynamics) {
+  // The Nomoto fit reproduces the linear model's heading-rate response in the design band,
+  // and the gains place the closed-loop poles there (control/heading.hpp).
+  for (const std::string& v : kGliders) {
+    const Flight f = fly(run_of(v), {"mission.yoyo.cycles=1"});
+    const control::HeadingParams& h = f.run.model.control.heading;
+    for (const control::Nomoto* n : {&h.dive_yaw, &h.climb_yaw}) {
+      EXPECT_GT(n->K_per_s, 0) << v;  // the rudder turns the glider the way it says
+      EXPECT_GT(n->T_s, 0) << v;
+    }
+    EXPECT_GT(h.dive.kp, 0) << v;
+    EXPECT_NEAR(h.dive_yaw.K_per_s * h.dive.kp / h.dive_yaw.T_s,
+                h.bandwidth_rad_s * h.bandwidth_rad_s, 1e-9)
+        << v;
+  }
+}
+
+TEST(Flight3D, SlocumLikeReleasedFromRestStaysPhysical) {
+  // Quadratic rotational damping (present at rest) and crossflow drag past stall: the start
+  // from rest neither swings the nose past 60 deg nor reaches absurd angles of attack.
+  const Flight f = fly(run_of("slocum-like"), {"mission.yoyo.cycles=1"});
+  ASSERT_FALSE(f.data.failed) << f.data.end_reason;
+  const std::size_t cp = f.col("pitch_deg"), ca = f.col("angle_of_attack_deg"),
+                    cs = f.col("speed_through_water_m_s");
+  double worst_pitch = 0, worst_aoa = 0;
+  for (std::size_t i = 0; i < f.rows(); ++i) {
+    worst_pitch = std::max(worst_pitch, std::abs(f.at(i, cp)));
+    if (f.at(i, cs) > 0.05) worst_aoa = std::max(worst_aoa, std::abs(f.at(i, ca)));
+  }
+  EXPECT_LT(worst_pitch, 60.0);
+  EXPECT_LT(worst_aoa, 60.0);
+}
+
+TEST(Flight3D, ARunThatLeavesTheEnvelopeReportsNoEnduranceOrRange) {
+  // An angle-of-attack limit the start from rest exceeds: the run ends with the reason, and
+  // neither the summary document nor a sweep row carries an endurance or a range.
+  const Flight f = fly(run_of("east-sea-60kg"),
+                       {"mission.yoyo.cycles=1", "simulation.max_angle_of_attack_deg=5"});
+  ASSERT_TRUE(f.data.failed);
+  EXPECT_NE(f.data.end_reason.find("angle of attack"), std::string::npos) << f.data.end_reason;
+  const nlohmann::json j = io::summary_json(f.run.model, f.summary);
+  EXPECT_TRUE(j.at("endurance_days").is_null());
+  EXPECT_TRUE(j.at("range_km").is_null());
+  for (const auto& [k, val] : j.items())
+    if (val.is_number()) {
+      EXPECT_TRUE(std::isfinite(val.get<double>())) << k;
+    }
 }
 
 }  // namespace

@@ -24,7 +24,8 @@ TEST(Controller, ReadsTheMissionAndTicksAllControllers) {
   sim.set("controller_rate_hz", num(2));
   cfg::Reader rm(mission, "mission");
   cfg::Reader rs(sim, "simulation");
-  ControlParams p = read_control(rm, &rs, ControlLimits{600e-6, -0.075, 0.075, vehicle::Steering::none, 0.0});
+  ControlParams p =
+      read_control(rm, &rs, ControlLimits{600e-6, -0.075, 0.075, vehicle::Steering::none, 0.0});
   EXPECT_DOUBLE_EQ(p.rate_hz, 2.0);
   EXPECT_DOUBLE_EQ(p.yoyo.dive_depth_m, 100.0);
   EXPECT_EQ(p.steering, vehicle::Steering::none);

@@ -13,9 +13,9 @@
 namespace glidekit::control {
 namespace {
 
+using actuators::Phase;
 using glidekit::testing::map;
 using glidekit::testing::num;
-using actuators::Phase;
 
 // First-order pitch plant: theta relaxes with time constant tau toward
 // theta_ss(x) = -k (x - x0): moving the mass forward (x up) pitches the nose down.

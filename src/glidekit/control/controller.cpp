@@ -19,8 +19,8 @@ ControlParams read_control(cfg::Reader& mission, cfg::Reader* simulation,
     p.pitch = read_pitch(er, limits.x_min_m, limits.x_max_m);
   }
   p.steering = limits.max_steering_rad > 0 ? limits.steering : vehicle::Steering::none;
-  p.heading = read_heading(mission, p.steering == vehicle::Steering::none ? 0.0
-                                                                          : limits.max_steering_rad);
+  p.heading =
+      read_heading(mission, p.steering == vehicle::Steering::none ? 0.0 : limits.max_steering_rad);
   if (auto th = mission.optional_section("thruster")) p.thruster = read_thruster_policy(*th);
   return p;
 }

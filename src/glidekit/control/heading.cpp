@@ -43,6 +43,7 @@ HeadingParams read_heading(cfg::Reader& mission, double max_command_rad) {
     p.bandwidth_rad_s = hc->number_or("bandwidth_rad_s", kBandwidthRadS, cfg::range(1e-3, 1.0));
     p.damping_ratio = hc->number_or("damping_ratio", kDampingRatio, cfg::range(0.1, 3.0));
     p.deadband_rad = hc->number_or("deadband_deg", 0.0, cfg::range(0, 45)) * kDegToRad;
+    p.integral_band_rad = hc->number_or("integral_band_deg", 10.0, cfg::range(0, 180)) * kDegToRad;
     const auto kp = hc->optional_number("kp");
     const auto ki = hc->optional_number("ki_per_s");
     const auto kd = hc->optional_number("kd_s");
@@ -64,7 +65,8 @@ double update(const HeadingParams& p, HeadingState& s, double yaw_rad, double ya
   const double e = wrap_pi(p.heading_rad - yaw_rad);
   s.last_t_s = t_s;
   if (s.started && std::abs(e) <= p.deadband_rad) return s.last_command_rad;
-  const double i_new = s.integral_rad_s + e * dt;
+  const double i_new =
+      std::abs(e) <= p.integral_band_rad ? s.integral_rad_s + e * dt : s.integral_rad_s;
   // PID with the derivative on the measurement (no kick when the command steps).
   const double u = g.kp * e + g.ki_per_s * i_new - g.kd_s * yaw_rate_rad_s;
   const double d = std::clamp(u, -p.max_command_rad, p.max_command_rad);

@@ -1,6 +1,8 @@
 // Heading controller: PID on the heading error with the derivative on the measured heading
 // rate, its output the steering command (rudder angle, or the battery's roll angle), with
-// limits and anti-windup.
+// limits and anti-windup: the integral runs only while |e| is within integral_band (10 deg:
+// conditional integration, Astrom & Hagglund 2006, "Advanced PID Control", sec. 3.5), so a turn
+// through the steering's saturation does not wind it up, and not into a saturated limit.
 //
 //   e = wrap(psi_cmd - psi) in (-pi, pi];
 //   delta = clamp(Kp e + Ki integral(e) dt - Kd psi_dot, +/- max)
@@ -52,13 +54,15 @@ struct HeadingParams {
   double bandwidth_rad_s = 0.06;
   double damping_ratio = 0.9;
   double deadband_rad = 0;
+  double integral_band_rad = 0.17453292519943295;  // integrate only within this error (10 deg)
   const HeadingGains& gains(actuators::Phase p) const noexcept {
     return p == actuators::Phase::dive ? dive : climb;
   }
 };
 
 /// Reads the `mission` map: heading_deg (default 0 = north) and the optional heading_control
-/// map: bandwidth_rad_s (0.06), damping_ratio (0.9), deadband_deg (0), or the gains kp,
+/// map: bandwidth_rad_s (0.06), damping_ratio (0.9), deadband_deg (0), integral_band_deg (10),
+/// or the gains kp,
 /// ki_per_s, kd_s given directly (then used in both phases, not derived).
 HeadingParams read_heading(cfg::Reader& mission, double max_command_rad);
 

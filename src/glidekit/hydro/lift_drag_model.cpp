@@ -43,9 +43,8 @@ Vector6 LiftDragModel::forces(const Vector6& nu_r, double rho_kg_m3,
   const double ca = h > 0 ? v(0) / h : 1.0, sa = h > 0 ? v(2) / h : 0.0;
   const double cb = h / V, sb = v(1) / V;
   // Separated-flow weight (header): the larger of the angle-of-attack and sideslip weights.
-  const double sigma =
-      std::max(stall_weight(std::abs(alpha), p_.stall_rad, p_.stall_width_rad),
-               stall_weight(std::abs(beta), p_.stall_rad, p_.stall_width_rad));
+  const double sigma = std::max(stall_weight(std::abs(alpha), p_.stall_rad, p_.stall_width_rad),
+                                stall_weight(std::abs(beta), p_.stall_rad, p_.stall_width_rad));
   Vector6 attached = Vector6::Zero();
   if (sigma < 1.0) {
     // Wind-frame forces and moments (Leonard & Graver 2001, sec. II).

@@ -74,6 +74,10 @@ void read_settings(cfg::Reader& s, sim::Settings& st, double mission_heading_rad
   st.max_abs_pitch_rad = s.number_or("max_pitch_deg", 80.0, cfg::range_open_low(0, 90)) * kDegToRad;
   st.max_abs_roll_rad = s.number_or("max_roll_deg", 60.0, cfg::range_open_low(0, 180)) * kDegToRad;
   st.max_speed_m_s = s.number_or("max_speed_m_s", 5.0, cfg::positive());
+  st.max_abs_angle_of_attack_rad =
+      s.number_or("max_angle_of_attack_deg", 90.0, cfg::range_open_low(0, 180)) * kDegToRad;
+  st.min_speed_for_aoa_m_s =
+      s.number_or("min_speed_for_angle_of_attack_m_s", 0.2, cfg::nonnegative());
   st.water_table_step_m = s.number_or("water_table_step_m", 0.25, cfg::range_open_low(0, 10));
 }
 

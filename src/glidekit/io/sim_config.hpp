@@ -17,6 +17,9 @@
 //               initial_depth_m                (the yo-yo's shallow inflection depth)
 //               initial_heading_deg            (the mission's heading, else 0)
 //               max_pitch_deg, max_roll_deg, max_speed_m_s   (80, 60, 5: the envelope)
+//               max_angle_of_attack_deg (90: beyond, it flies tail first), checked above
+//               min_speed_for_angle_of_attack_m_s (0.2: at rest the flow angle means nothing)
+//               step_s: when absent, 0.25 s or less where the vehicle's fastest mode needs it
 //               water_table_step_m             (0.25)
 // output      dir (none: nothing written unless --out), time_series_csv, netcdf, cycles_csv,
 //             summary_json (each true).

@@ -106,8 +106,11 @@ nlohmann::json summary_json(const sim::Model& m, const sim::Summary& s) {
   hc["bandwidth_rad_s"] = h.bandwidth_rad_s;
   hc["damping_ratio"] = h.damping_ratio;
   const auto phase = [](const control::Nomoto& n, const control::HeadingGains& g) {
-    return nlohmann::json{{"nomoto_K_per_s", n.K_per_s}, {"nomoto_T_s", n.T_s},
-                          {"kp", g.kp},  {"ki_per_s", g.ki_per_s}, {"kd_s", g.kd_s}};
+    return nlohmann::json{{"nomoto_K_per_s", n.K_per_s},
+                          {"nomoto_T_s", n.T_s},
+                          {"kp", g.kp},
+                          {"ki_per_s", g.ki_per_s},
+                          {"kd_s", g.kd_s}};
   };
   hc["dive"] = phase(h.dive_yaw, h.dive);
   hc["climb"] = phase(h.climb_yaw, h.climb);

@@ -20,7 +20,7 @@ namespace glidekit::sim {
 /// Simulation settings (`simulation:` section; defaults documented in docs/dynamics.md).
 struct Settings {
   IntegratorKind integrator = IntegratorKind::rk4;
-  double step_s = 0.25;                  // RK4 step; the adaptive integrator's largest step
+  double step_s = 0.25;  // RK4 step; the adaptive integrator's largest step
   // When true (a run file that does not set step_s), finalize() shortens step_s to what the
   // vehicle's fastest mode allows for RK4 (sim/yaw_dynamics.hpp), as a divisor of the tick.
   bool step_auto = false;
@@ -38,7 +38,9 @@ struct Settings {
   // Envelope: leaving it stops the run (a failure, with the reason).
   double max_abs_pitch_rad = 80 * kDegToRad;
   double max_abs_roll_rad = 60 * kDegToRad;
-  double max_speed_m_s = 5.0;  // through the water
+  double max_speed_m_s = 5.0;                           // through the water
+  double max_abs_angle_of_attack_rad = 90 * kDegToRad;  // checked above min_speed_for_aoa
+  double min_speed_for_aoa_m_s = 0.2;
 };
 
 struct Model {

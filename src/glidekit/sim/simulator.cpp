@@ -63,11 +63,13 @@ void record(const Model& m, Data& d) {
   r.push_back(std::hypot(v_g.x(), v_g.y()));
   r.push_back(-v_g.z());
   r.push_back(std::atan2(dd.nu_r[2], dd.nu_r[0]) * kRadToDeg);
+  r.push_back(std::atan2(dd.nu_r[1], std::hypot(dd.nu_r[0], dd.nu_r[2])) * kRadToDeg);
   r.push_back(std::atan2(-v_w.z(), hs) * kRadToDeg);
   r.push_back(dd.m - dd.B_n / g);
   r.push_back(u.engine_volume_m3);
   r.push_back(u.moving_mass_x_m);
   r.push_back(actuators::position_at(d.act.rudder.angle, d.t_s) * kRadToDeg);
+  r.push_back(u.moving_mass_roll_rad * kRadToDeg);
   r.push_back(d.act.thruster.u_v);
   r.push_back(thrust);
   for (auto c : actuators::kConsumers) r.push_back(actuators::at(power, c));
@@ -167,9 +169,10 @@ void derive_heading_gains(const dynamics::Model& dm, const PhaseGlides& g,
     if (!p) return;
     yaw = fit_nomoto(linearize_lateral(dm, *p, steering, rudder_to_hydro), hp.bandwidth_rad_s);
     gains = control::place_poles(yaw, hp.bandwidth_rad_s, hp.damping_ratio);
-    // The derivative never undoes the craft's own yaw damping (a negative Kd would, where the
-    // design asks for less damping than the vehicle has): Kd K >= 0.
-    if (gains.kd_s * yaw.K_per_s < 0) gains.kd_s = 0;
+    // For a craft stable in yaw (T > 0) the derivative never undoes its own damping (a
+    // negative Kd K would, where the design asks for less damping than it has). An unstable
+    // one (T < 0) needs K Kd < -1 to be stabilized, and keeps the placed value.
+    if (yaw.T_s > 0 && gains.kd_s * yaw.K_per_s < 0) gains.kd_s = 0;
   };
   one(g.dive, hp.dive_yaw, hp.dive);
   one(g.climb, hp.climb_yaw, hp.climb);
@@ -257,11 +260,13 @@ std::vector<std::string> time_series_columns() {
                                 "speed_over_ground_m_s",
                                 "vertical_speed_m_s",
                                 "angle_of_attack_deg",
+                                "sideslip_deg",
                                 "glide_angle_deg",
                                 "net_mass_kg",
                                 "engine_volume_m3",
                                 "moving_mass_position_m",
                                 "rudder_deg",
+                                "battery_roll_deg",
                                 "thruster_input_v",
                                 "thrust_n"};
   for (auto k : actuators::kConsumers) c.emplace_back(actuators::power_column(k));
@@ -387,6 +392,17 @@ bool tick(const Model& m, Data& d) {
                            "deg)",
                            e1[0] * kRadToDeg, t1, m.settings.max_abs_roll_rad * kRadToDeg),
                true);
+  // Angle of attack, once the glider moves (at rest the flow angle means nothing): beyond the
+  // limit the flight model's lift and drag are outside what it describes.
+  const double aoa = std::atan2(d.dyn.nu_r[2], d.dyn.nu_r[0]);
+  if (speed > m.settings.min_speed_for_aoa_m_s &&
+      std::abs(aoa) > m.settings.max_abs_angle_of_attack_rad)
+    return end(
+        d,
+        fmt::format("angle of attack {:.1f} deg at t = {:.1f} s (speed {:.2f} m/s) is "
+                    "outside the envelope (+/-{:.0f} deg)",
+                    aoa * kRadToDeg, t1, speed, m.settings.max_abs_angle_of_attack_rad * kRadToDeg),
+        true);
   if (speed > m.settings.max_speed_m_s)
     return end(d,
                fmt::format("speed through the water {:.2f} m/s at t = {:.1f} s is above the "

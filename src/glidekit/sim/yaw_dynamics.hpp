@@ -32,8 +32,8 @@ struct SteadyPoint {
 std::optional<SteadyPoint> steady_point(const analysis::GlideSolution& g, double depth_m);
 
 struct LateralModel {
-  Eigen::Matrix4d A = Eigen::Matrix4d::Zero();  // over (v, p, r, phi)
-  Eigen::Vector4d b = Eigen::Vector4d::Zero();  // per rad of steering (actuator sign)
+  Eigen::Matrix4d A = Eigen::Matrix4d::Zero();        // over (v, p, r, phi)
+  Eigen::Vector4d b = Eigen::Vector4d::Zero();        // per rad of steering (actuator sign)
   Eigen::RowVector4d c = Eigen::RowVector4d::Zero();  // psi_dot
 };
 

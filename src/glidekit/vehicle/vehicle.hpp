@@ -145,7 +145,6 @@ enum class Steering { none, rudder, roll };
 
 struct Vehicle {
   std::string name;
-  Steering steering = Steering::none;
   HullProfile hull;
   HullProperties hull_properties;
   double hull_compressibility_per_dbar = 0;  // fraction of volume lost per dbar
@@ -164,6 +163,7 @@ struct Vehicle {
   MovingMass moving_mass;
   BuoyancyEngine buoyancy_engine;
   std::optional<Thruster> thruster;
+  Steering steering = Steering::none;
 
   double mass_kg() const { return fixed_mass_kg + moving_mass.mass_kg; }
   /// Body x of a station (x forward, origin at the CB).
