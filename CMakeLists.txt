@@ -26,6 +26,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(netCDF REQUIRED)
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(GeographicLib REQUIRED)
+find_package(Ceres REQUIRED)                # glidekit calibrate (calibration/)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(GLIDEKIT_WERROR)

@@ -11,6 +11,7 @@ glidekit_test(actuators DEPS glidekit::actuators)
 glidekit_test(control   DEPS glidekit::control)
 glidekit_test(dynamics  DEPS glidekit::dynamics)
 glidekit_test(sim       DEPS glidekit::sim)
+glidekit_test(calibration DEPS glidekit::calibration)
 glidekit_test(io        DEPS glidekit::io)
 glidekit_test(study     DEPS glidekit::study)
 # CLI tests run the real binary.

@@ -1,3 +1,6 @@
+# The LABORATORY model of Leonard & Graver, not a real Slocum's drag: its K_D0 = 2.15 kg/m is
+# about a third of the drag a real Slocum shows in flight (slocum-g2.yaml, calibrated on a
+# Slocum flight record: K_D0 = 7.7 kg/m, C_d0 = 0.15 on S = 0.1 m2).
 # slocum-like: the Leonard & Graver parameter set (validation.md sec. 3; Leonard, N. E. and
 # Graver, J. G. (2001), "Model-based feedback control of autonomous underwater gliders", IEEE
 # J. Oceanic Eng. 26(4), 633-645; Graver (2005), PhD thesis, Princeton): hull mass 40 kg,

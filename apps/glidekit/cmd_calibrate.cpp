@@ -1,0 +1,150 @@
+// glidekit calibrate: fit a vehicle's flight model to a recorded flight (study/calibrate,
+// calibration/, docs/calibration.md).
+//
+//   glidekit calibrate --record FILE [--vehicle NAME|FILE | --run RUN.yaml] [--set ...]
+//       [--fit KEY,KEY...] [--depth-range-m MIN,MAX | --pressure-range-dbar MIN,MAX]
+//       [--min-pitch-deg D] [--model steady|dynamic] [--out DIR] [--json]
+//
+// Without --vehicle or --run the built-in slocum-g2 is the starting point. --out DIR writes
+// DIR/fit.csv (every sample: measured and modelled depth rate and speed) and
+// DIR/vehicle.yaml (the fitted vehicle). Exit codes: 2 a bad record or option, 1 no
+// convergence.
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "command.hpp"
+#include "common.hpp"
+#include "glidekit/core/error.hpp"
+#include "glidekit/io/flight_record_csv.hpp"
+#include "glidekit/study/calibrate.hpp"
+#include "glidekit/study/reports.hpp"
+
+namespace glidekit::cli {
+namespace {
+
+struct Options {
+  std::string record, vehicle, run_file, out;
+  std::vector<std::string> sets;
+  std::vector<double> depth_range, pressure_range;
+  bool json = false;
+  study::CalibrateRequest q;
+};
+
+void write_file(const std::filesystem::path& p, const std::string& text) {
+  std::ofstream f(p, std::ios::binary);
+  f << text;
+  if (!f) throw InputError(fmt::format("{}: cannot write the file", p.string()));
+}
+
+void print_table(const nlohmann::json& d) {
+  std::cout << fmt::format("calibrate {} ({} model), starting from vehicle {}\n",
+                           d["record"].get<std::string>(), d["model"].get<std::string>(),
+                           d["vehicle"].get<std::string>());
+  std::cout << fmt::format("{} of {} samples used, {} dives; {}\n\n", d["samples_used"].get<int>(),
+                           d["samples_total"].get<int>(), d["dives"].size(),
+                           d["solver"].get<std::string>());
+  std::cout << fmt::format("{:<32} {:>6} {:>14} {:>12} {:>14}\n", "key", "alias", "value",
+                           "std. error", "initial");
+  for (const auto& [k, p] : d["parameters"].items())
+    std::cout << fmt::format("{:<32} {:>6} {:>14.6g} {:>12.3g} {:>14.6g} {}\n", k,
+                             p["alias"].get<std::string>(), p["value"].get<double>(),
+                             p["standard_error"].get<double>(), p["initial"].get<double>(),
+                             p["unit"].get<std::string>());
+  const auto& m = d["merckelbach"];
+  std::cout << fmt::format(
+      "\nMerckelbach's names: Cd0 {:.4f}, Cd1 {:.3f} /rad2, a_w + a_h {:.3f} /rad, Vg {:.6f} m3, "
+      "mg {:.3f} kg, eps {:.3g} /Pa (S = {} m2)\n",
+      m["Cd0"].get<double>(), m["Cd1_per_rad2"].get<double>(),
+      m["lift_slope_per_rad"].get<double>(), m["Vg_m3"].get<double>(), m["mg_kg"].get<double>(),
+      m["eps_per_pa"].get<double>(), m["area_m2"].get<double>());
+  std::cout << fmt::format(
+      "depth rate (model - measured): RMS {:.4f} m/s raw, {:.4f} m/s against the {}-sample "
+      "running mean; bias {:+.5f} m/s\n",
+      d["depth_rate_rms_m_s"].get<double>(), d["depth_rate_rms_smoothed_m_s"].get<double>(),
+      d["smoothing_samples"].get<int>(), d["depth_rate_bias_m_s"].get<double>());
+  if (!d["speed_rms_m_s"].is_null())
+    std::cout << fmt::format(
+        "speed through water (model - measured, {} samples): RMS {:.4f} m/s, bias {:+.4f} m/s\n",
+        d["speed_samples"].get<int>(), d["speed_rms_m_s"].get<double>(),
+        d["speed_bias_m_s"].get<double>());
+  else
+    std::cout << "speed through water: not in the record\n";
+  std::cout << fmt::format("\n{:>5} {:>8} {:>8} {:>10} {:>10} {:>10}\n", "dive", "samples",
+                           "dur [s]", "rms [m/s]", "sm. [m/s]", "bias [m/s]");
+  for (const auto& dv : d["dives"])
+    std::cout << fmt::format("{:>5} {:>8} {:>8.0f} {:>10.4f} {:>10.4f} {:>+10.5f}\n",
+                             dv["dive"].get<int>(), dv["samples_used"].get<int>(),
+                             dv["end_time_s"].get<double>() - dv["start_time_s"].get<double>(),
+                             dv["depth_rate_rms_m_s"].get<double>(),
+                             dv["depth_rate_rms_smoothed_m_s"].get<double>(),
+                             dv["depth_rate_bias_m_s"].get<double>());
+}
+
+int run(Options& o) {
+  if (!o.depth_range.empty()) o.q.depth_range_m = o.depth_range;
+  if (!o.pressure_range.empty()) o.q.pressure_range_dbar = o.pressure_range;
+  std::optional<io::RunTree> run;
+  if (!o.run_file.empty()) run = io::load_run(o.run_file);
+  const std::string vehicle = o.vehicle.empty() && !run ? "slocum-g2" : o.vehicle;
+  const io::RunTree tree = study::vehicle_tree(run ? &*run : nullptr, vehicle, o.sets, "calibrate");
+  const calibration::FlightRecord record = io::read_flight_record(o.record);
+  const study::CalibrateOutput c = study::calibrate(tree, record, o.q);
+  if (!o.out.empty()) {
+    std::filesystem::create_directories(o.out);
+    write_file(std::filesystem::path(o.out) / "fit.csv", c.fit_csv);
+    write_file(std::filesystem::path(o.out) / "vehicle.yaml", c.vehicle_yaml);
+  }
+  if (o.json)
+    print_json(c.doc);
+  else
+    print_table(c.doc);
+  return 0;
+}
+
+const bool registered = register_command(
+    {"calibrate", "Fit a vehicle's flight model to a recorded flight (depth rate, speed)", 48,
+     [](CLI::App& sub) -> Action {
+       auto o = std::make_shared<Options>();
+       sub.add_option("--record", o->record,
+                      "The flight record: CSV with columns named with their units "
+                      "(docs/calibration.md)")
+           ->required();
+       sub.add_option("--vehicle", o->vehicle,
+                      "A built-in vehicle name or a vehicle YAML file (default slocum-g2)");
+       sub.add_option("--run", o->run_file, "A run YAML whose vehicle section is fitted");
+       sub.add_option("--set", o->sets, "Override a key: section.key=value (repeatable)");
+       sub.add_option("--fit", o->q.fit,
+                      "Keys to fit, comma-separated: hull.displaced_volume_m3 (Vg), mass_kg "
+                      "(mg), hull.compressibility_per_dbar (eps), hydro.K_D0 (Cd0), hydro.K_D "
+                      "(Cd1), hydro.K_L (a); default Vg,Cd0,eps")
+           ->delimiter(',');
+       sub.add_option("--depth-range-m", o->depth_range,
+                      "Depth band used, MIN,MAX m (default 10 m and deeper)")
+           ->delimiter(',');
+       sub.add_option("--pressure-range-dbar", o->pressure_range,
+                      "Pressure band used, MIN,MAX dbar")
+           ->delimiter(',');
+       sub.add_option("--min-pitch-deg", o->q.min_abs_pitch_deg,
+                      "Samples with a smaller |pitch| are not used (default 5.73 = 0.1 rad)");
+       sub.add_option("--model", o->q.model, "steady (per sample) or dynamic (time-marching)")
+           ->check(CLI::IsMember({"steady", "dynamic"}));
+       sub.add_option("--huber-scale-m-s", o->q.huber_scale_m_s,
+                      "Scale of the Huber loss on the depth-rate residual (default 0.01 m/s)")
+           ->check(CLI::PositiveNumber);
+       sub.add_option("--max-iterations", o->q.max_iterations,
+                      "Most solver iterations (default 100); fewer without convergence exits 1")
+           ->check(CLI::Range(1, 10000));
+       sub.add_option("--out", o->out, "Write fit.csv and vehicle.yaml into this folder");
+       sub.add_flag("--json", o->json, "One JSON document on stdout");
+       return [o] { return run(*o); };
+     }});
+
+}  // namespace
+}  // namespace glidekit::cli
