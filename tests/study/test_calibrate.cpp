@@ -1,0 +1,117 @@
+// glidekit calibrate on the real Slocum flight record (tests/data/glider, Merckelbach et al.
+// 2019): the published drag coefficient, the depth-rate and ADCP-speed figures
+// (docs/calibration.md), and the steady model against glidekit's own steady-glide solver.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "glidekit/calibration/calibration.hpp"
+#include "glidekit/io/flight_record_csv.hpp"
+#include "glidekit/study/calibrate.hpp"
+#include "glidekit/study/reports.hpp"
+
+namespace glidekit::study {
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kSlocum = fs::path(GLIDEKIT_TEST_DATA_DIR) / "glider" / "gliderflight_data.csv";
+
+CalibrateOutput run(const std::string& model) {
+  const io::RunTree tree = vehicle_tree(nullptr, "slocum-g2", {}, "calibrate");
+  CalibrateRequest q;
+  q.model = model;
+  q.pressure_range_dbar = std::vector<double>{10, 35};
+  return calibrate(tree, io::read_flight_record(kSlocum), q);
+}
+
+void expect_slocum_figures(const calibration::FitResult& r) {
+  // Merckelbach et al. 2019: C_d0 ~ 0.15 on S = 0.1 m2; V_g ~ 70 kg / 1004 kg/m3.
+  EXPECT_NEAR(r.params.Cd0, 0.153, 0.005);
+  EXPECT_NEAR(r.params.volume_m3, 0.06963, 0.00002);
+  EXPECT_GT(r.params.eps_per_pa, 3e-10);
+  EXPECT_LT(r.params.eps_per_pa, 2e-9);
+  // Raw depth rate: the pressure sensor's noise (~4 cm/s) dominates.
+  EXPECT_GT(r.depth_rate_rms_m_s, 0.035);
+  EXPECT_LT(r.depth_rate_rms_m_s, 0.042);
+  EXPECT_LT(std::abs(r.depth_rate_bias_m_s), 0.0005);
+  // Against the 15-sample running mean (measured: 0.60 cm/s steady, 0.57 cm/s dynamic).
+  EXPECT_LT(r.depth_rate_rms_smoothed_m_s, 0.0062);
+  // Against the ADCP (independent; measured: RMS 2.8 cm/s, bias +0.85 cm/s).
+  EXPECT_EQ(r.speed_samples, 3049);
+  EXPECT_LT(r.speed_rms_m_s, 0.029);
+  EXPECT_LT(std::abs(r.speed_bias_m_s), 0.0095);
+  EXPECT_GE(r.dives.size(), 17u);
+}
+
+TEST(CalibrateSlocum, SteadyModelOnTheRealRecord) {
+  const CalibrateOutput c = run("steady");
+  expect_slocum_figures(c.result);
+  EXPECT_LT(c.result.depth_rate_rms_smoothed_m_s, 0.0061);
+}
+
+TEST(CalibrateSlocum, DynamicModelOnTheRealRecord) {
+  const CalibrateOutput c = run("dynamic");
+  expect_slocum_figures(c.result);
+  // The dynamic model explains more of the depth rate than the steady one.
+  EXPECT_LT(c.result.depth_rate_rms_smoothed_m_s, run("steady").result.depth_rate_rms_smoothed_m_s);
+}
+
+TEST(CalibrateSlocum, FromTheLaboratoryDragItFindsTheSameFit) {
+  // Starting at slocum-like's K_D0 = 2.15 kg/m (C_d0 = 0.042) and 300 cc off in volume.
+  const io::RunTree tree = vehicle_tree(
+      nullptr, "slocum-g2", {"vehicle.hydro.K_D0=2.15", "vehicle.hull.displaced_volume_m3=0.06993"},
+      "calibrate");
+  CalibrateRequest q;
+  q.pressure_range_dbar = std::vector<double>{10, 35};
+  const CalibrateOutput far = calibrate(tree, io::read_flight_record(kSlocum), q);
+  const CalibrateOutput near = run("steady");
+  EXPECT_NEAR(far.result.params.Cd0, near.result.params.Cd0, 1e-4);
+  EXPECT_NEAR(far.result.params.volume_m3, near.result.params.volume_m3, 1e-8);
+}
+
+TEST(CalibrateSlocum, FittedVehicleYamlReadsBackWithTheFittedValues) {
+  const CalibrateOutput c = run("steady");
+  const fs::path dir = fs::temp_directory_path() / "glidekit-calibrate-test";
+  fs::create_directories(dir);
+  const fs::path yaml = dir / "vehicle.yaml";
+  { std::ofstream(yaml) << c.vehicle_yaml; }
+  const io::RunTree tree = vehicle_tree(nullptr, yaml.string(), {}, "calibrate");
+  CalibrateRequest q;
+  q.pressure_range_dbar = std::vector<double>{10, 35};
+  const CalibrateOutput again = calibrate(tree, io::read_flight_record(kSlocum), q);
+  for (std::size_t k = 0; k < c.result.parameters.size(); ++k)
+    EXPECT_NEAR(again.result.parameters[k].initial, c.result.parameters[k].value,
+                1e-8 * std::abs(c.result.parameters[k].value))
+        << c.result.parameters[k].key;
+  fs::remove_all(dir);
+}
+
+TEST(CalibrateSlocum, SteadySampleAgreesWithTheSteadyGlideSolver) {
+  // glidekit steady for slocum-g2 at pitch -22 deg and net mass 0.2 kg, rho 1025, against
+  // calibration::steady_sample with the vehicle's parameters (K = 1/2 rho S C).
+  const io::RunTree tree = vehicle_tree(nullptr, "slocum-g2", {}, "steady");
+  SteadyRequest q;
+  q.net_mass_kg = {0.2};
+  q.pitch_deg = {-22};
+  q.density_kg_m3 = 1025.0;
+  const nlohmann::json row = steady_doc(tree, true, q).at("rows").at(0);
+  ASSERT_TRUE(row.at("feasible").get<bool>()) << row.dump();
+  calibration::FlightParams p;
+  p.mass_kg = 70.0;
+  p.volume_m3 = 0.069631;
+  p.eps_per_pa = 0.0;
+  p.Cd0 = 7.71 / (0.5 * 1025 * 0.1);
+  p.Cd1 = 537.6 / (0.5 * 1025 * 0.1);
+  p.lift_slope = 385.9 / (0.5 * 1025 * 0.1);
+  const double bd = (p.mass_kg - 0.2) / 1025.0 - p.volume_m3;  // m - rho V = 0.2 kg
+  const calibration::SampleFlight f =
+      calibration::steady_sample(p, -22.0 * 3.14159265358979 / 180.0, bd, 1025.0, 0.0);
+  EXPECT_NEAR(f.speed_m_s, row.at("speed_m_s").get<double>(), 2e-3);
+  EXPECT_NEAR(-f.depth_rate_m_s, row.at("vertical_speed_m_s").get<double>(), 1e-3);
+  EXPECT_GT(f.speed_m_s, 0.2);
+}
+
+}  // namespace
+}  // namespace glidekit::study
