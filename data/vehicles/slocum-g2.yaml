@@ -5,13 +5,13 @@
 # "comet", Baltic Sea, 23 June 2016 (Merckelbach, Berger, Krahmann, Dengler & Carpenter 2019,
 # J. Atmos. Oceanic Technol. 36(2), 281-296; data: github.com/smerckel/gliderflight,
 # tests/data/glider/), fitted with the steady model on 10-35 dbar:
-#   C_d0 = 0.1505 (published: ~0.15), V_g = 0.069631 m3 with m_g = 70 kg,
-#   eps = 1.33e-9 /Pa = 1.33e-5 /dbar;
+#   C_d0 = 0.1503 +/- 0.0002 (published: ~0.15), V_g = 0.0696323 m3 with m_g = 70 kg,
+#   eps = 1.36e-9 /Pa = 1.36e-5 /dbar;
 # with S = 0.1 m2, a_w + a_h = 3.73 + 3.8 /rad (Helmbold a_w for AR 7, sweep 43 deg) and
 # C_d1 = 10.49 /rad2 (Merckelbach 2019's defaults, not fitted). glidekit's lift-drag keys hold
-# K = 1/2 rho_ref S C at rho_ref = 1025 kg/m3: K_D0 = 7.71, K_D = 537.6, K_L = 385.9.
-# The glider is ballasted for the Baltic (it is neutral with its pump at -14 cc in
-# 1005 kg/m3 water); in ocean water (1025 kg/m3) it is 1.4 kg light: re-ballast it with
+# K = 1/2 rho_ref S C at rho_ref = 1025 kg/m3: K_D0 = 7.703, K_D = 537.6, K_L = 385.9.
+# The glider is ballasted for the Baltic (neutral with its pump at about +19 cc at the surface
+# of 1005 kg/m3 water); in ocean water (1025 kg/m3) it is 1.4 kg light: re-ballast it with
 # --set vehicle.hull.displaced_volume_m3=0.06830 (neutral at 1025 kg/m3) for other seas.
 #
 # Lateral and rotational coefficients (K_beta, K_MR, K_MY, K_Omega_p/q/r) and the pitch
@@ -25,8 +25,8 @@ hull:
   type: cylinder
   length_m: 1.5      # Slocum G2 specification (glider-facts.md)
   diameter_m: 0.22
-  displaced_volume_m3: 0.069631         # V_g, fitted
-  compressibility_per_dbar: 1.33e-5     # eps, fitted (1.33e-9 /Pa)
+  displaced_volume_m3: 0.0696323        # V_g, fitted
+  compressibility_per_dbar: 1.36e-5     # eps, fitted (1.36e-9 /Pa)
 fins:
   - name: rudder     # as slocum-like's
     vertical: true
@@ -61,7 +61,7 @@ hydro:
   reference_density_kg_m3: 1025
   K_L0: 0            # choice
   K_L: 385.9         # 1/2 rho S (a_w + a_h), Merckelbach 2019 defaults
-  K_D0: 7.71         # 1/2 rho S C_d0, fitted
+  K_D0: 7.703        # 1/2 rho S C_d0, fitted
   K_D: 537.6         # 1/2 rho S C_d1, Merckelbach 2019 default
   K_M0: 0            # choice
   K_M: -65.84        # Mahmoudian et al. 2010

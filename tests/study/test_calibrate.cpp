@@ -100,9 +100,9 @@ TEST(CalibrateSlocum, SteadySampleAgreesWithTheSteadyGlideSolver) {
   ASSERT_TRUE(row.at("feasible").get<bool>()) << row.dump();
   calibration::FlightParams p;
   p.mass_kg = 70.0;
-  p.volume_m3 = 0.069631;
-  p.eps_per_pa = 0.0;
-  p.Cd0 = 7.71 / (0.5 * 1025 * 0.1);
+  p.volume_m3 = 0.0696323;
+  p.eps_per_pa = 0.0;  // at the surface (pressure 0) eps does not enter
+  p.Cd0 = 7.703 / (0.5 * 1025 * 0.1);
   p.Cd1 = 537.6 / (0.5 * 1025 * 0.1);
   p.lift_slope = 385.9 / (0.5 * 1025 * 0.1);
   const double bd = (p.mass_kg - 0.2) / 1025.0 - p.volume_m3;  // m - rho V = 0.2 kg

@@ -433,7 +433,7 @@ FitResult fit(const FlightRecord& r, const FlightParams& initial, double rho_ref
   so.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;
   ceres::Solve(so, &problem, &summary);
-  out.iterations = static_cast<int>(summary.iterations.size());
+  out.iterations = summary.iterations.empty() ? 0 : static_cast<int>(summary.iterations.size()) - 1;
   out.solver_report = summary.BriefReport();
   if (summary.termination_type != ceres::CONVERGENCE)
     throw RunError(fmt::format(

@@ -1,0 +1,140 @@
+// glidekit calibrate, run as the real binary: the JSON keys, fit.csv and the fitted vehicle,
+// and the exit codes of bad records (2) and a fit that does not converge (1).
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "cli_runner.hpp"
+
+namespace glidekit {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::run_glidekit;
+const std::string kSlocum =
+    (fs::path(GLIDEKIT_TEST_DATA_DIR) / "glider" / "gliderflight_data.csv").string();
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path d =
+      fs::temp_directory_path() / ("glidekit-calib-" + std::to_string(::getpid()) + "-" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+TEST(CliCalibrate, JsonKeysFitCsvAndVehicle) {
+  const fs::path out = temp_dir("out");
+  const testing::CliResult r = run_glidekit(
+      "calibrate --record '" + kSlocum + "' --pressure-range-dbar 10,35 --model dynamic --out '" +
+      out.string() + "' --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json d = nlohmann::json::parse(r.out);
+  for (const char* k :
+       {"parameters", "depth_rate_rms_m_s", "depth_rate_bias_m_s", "depth_rate_rms_smoothed_m_s",
+        "speed_rms_m_s", "speed_bias_m_s", "samples_used", "dives"})
+    EXPECT_TRUE(d.contains(k)) << k;
+  for (const char* k :
+       {"hull.displaced_volume_m3", "hydro.K_D0", "hull.compressibility_per_dbar"}) {
+    ASSERT_TRUE(d["parameters"].contains(k)) << k;
+    EXPECT_GT(d["parameters"][k]["standard_error"].get<double>(), 0.0);
+    EXPECT_TRUE(d["parameters"][k]["value"].is_number());
+  }
+  EXPECT_NEAR(d["merckelbach"]["Cd0"].get<double>(), 0.155, 0.005);
+  EXPECT_GE(d["dives"].size(), 17u);
+  EXPECT_GT(d["samples_used"].get<int>(), 6000);
+
+  std::ifstream csv(out / "fit.csv");
+  std::string header, line;
+  std::getline(csv, header);
+  EXPECT_EQ(header,
+            "time_s,pressure_dbar,used,measured_depth_rate_m_s,smoothed_depth_rate_m_s,"
+            "model_depth_rate_m_s,model_speed_m_s,measured_speed_m_s");
+  int rows = 0, used = 0;
+  while (std::getline(csv, line)) {
+    ++rows;
+    EXPECT_EQ(line.find("nan"), std::string::npos) << line;
+    std::stringstream ss(line);
+    std::string f;
+    for (int i = 0; i < 3; ++i) std::getline(ss, f, ',');
+    used += f == "1";
+  }
+  EXPECT_EQ(rows, 13140);
+  EXPECT_EQ(used, d["samples_used"].get<int>());
+
+  // The fitted vehicle is a vehicle glidekit reads, and it flies.
+  const testing::CliResult s = run_glidekit("steady --vehicle '" + (out / "vehicle.yaml").string() +
+                                            "' --net-volume-cc 150 --pitch-deg -22 --json");
+  ASSERT_EQ(s.exit_code, 0) << s.err;
+  const nlohmann::json row = nlohmann::json::parse(s.out)["rows"][0];
+  EXPECT_GT(row["horizontal_speed_m_s"].get<double>(), 0.2);
+  EXPECT_LT(row["horizontal_speed_m_s"].get<double>(), 0.45);
+  fs::remove_all(out);
+}
+
+TEST(CliCalibrate, TableNamesTheFigures) {
+  const testing::CliResult r =
+      run_glidekit("calibrate --record '" + kSlocum + "' --pressure-range-dbar 10,35 --fit Cd0,Vg");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("hydro.K_D0"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("speed through water"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("compressibility"), std::string::npos) << r.out;
+}
+
+TEST(CliCalibrate, BadRecordsExit2WithTheLocation) {
+  const fs::path d = temp_dir("bad");
+  const std::string header =
+      "time_s,pressure_dbar,pitch_deg,buoyancy_drive_cm3,in_situ_density_kg_m3\n";
+  auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(d / name) << text;
+    return (d / name).string();
+  };
+  const std::string back =
+      write("back.csv", header + "0,1,-20,-200,1020\n2,2,-20,-200,1020\n1,3,-20,-200,1020\n");
+  testing::CliResult r = run_glidekit("calibrate --record '" + back + "'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("back.csv:4: column 'time_s': time goes backwards"), std::string::npos)
+      << r.err;
+  const std::string nan =
+      write("nan.csv", header + "0,1,-20,-200,1020\n1,1,-20,NaN,1020\n2,3,-20,-200,1020\n");
+  r = run_glidekit("calibrate --record '" + nan + "'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("nan.csv:3: column 'buoyancy_drive_cm3' is NaN"), std::string::npos)
+      << r.err;
+  const std::string unit =
+      write("unit.csv", "time_s,pressure_psi,pitch_deg,buoyancy_drive_cm3,in_situ_density_kg_m3\n");
+  r = run_glidekit("calibrate --record '" + unit + "'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("unit.csv:1: column 'pressure_psi': unknown unit"), std::string::npos)
+      << r.err;
+  // One dive only (the first 700 s of the real record hold one dive and its climb).
+  std::ifstream in(kSlocum);
+  std::string text, line;
+  for (int i = 0; i < 700 && std::getline(in, line); ++i) text += line + "\n";
+  const std::string one = write("one.csv", text);
+  r = run_glidekit("calibrate --record '" + one + "' --pressure-range-dbar 10,35");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("too few dives"), std::string::npos) << r.err;
+  r = run_glidekit("calibrate --record '" + kSlocum + "' --fit hydro.K_M");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("unknown key 'hydro.K_M'"), std::string::npos) << r.err;
+  r = run_glidekit("calibrate --record '" + kSlocum + "' --vehicle east-sea-60kg");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("lift-drag"), std::string::npos) << r.err;
+  fs::remove_all(d);
+}
+
+TEST(CliCalibrate, NoConvergenceExits1SayingWhy) {
+  const testing::CliResult r =
+      run_glidekit("calibrate --record '" + kSlocum +
+                   "' --pressure-range-dbar 10,35 --set vehicle.hydro.K_D0=1 --max-iterations 1");
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_NE(r.err.find("did not converge after 1 iterations"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace glidekit
