@@ -128,12 +128,30 @@ TEST(Fit, DynamicRecoversTheParametersOfItsOwnRecord) {
   expect_recovers(Model::dynamic);
 }
 
+TEST(Fit, StandardErrorsGrowWithTheNoise) {
+  FlightParams truth;
+  FitOptions o;
+  o.mask.min_depth_m = 10.0;
+  o.mask.max_depth_m = 35.0;
+  const FitResult quiet = fit(synthetic(Model::steady, truth, 0.02), truth, 1025.0, o);
+  const FitResult noisy = fit(synthetic(Model::steady, truth, 0.08), truth, 1025.0, o);
+  for (std::size_t k = 0; k < quiet.parameters.size(); ++k) {
+    const double ratio = noisy.parameters[k].standard_error / quiet.parameters[k].standard_error;
+    EXPECT_GT(ratio, 3.0) << quiet.parameters[k].key;
+    EXPECT_LT(ratio, 5.0) << quiet.parameters[k].key;
+    // and the fit lands within a few standard errors of the truth
+    EXPECT_NEAR(noisy.parameters[k].value, noisy.parameters[k].initial,
+                5.0 * noisy.parameters[k].standard_error)
+        << noisy.parameters[k].key;
+  }
+}
+
 TEST(Dynamic, SettlesOnTheSteadyGlide) {
   FlightParams p;
   for (double pitch : {-0.4, 0.4}) {
     FlightRecord r;
     for (int i = 0; i < 2000; ++i) {
-      r.time_s.push_back(i * 1.0);
+      r.time_s.push_back(i == 0 ? 0.0 : i - 0.9);  // a first step of 0.1 s
       r.pitch_rad.push_back(pitch);
       r.buoyancy_drive_m3.push_back(pitch < 0 ? -180e-6 : 180e-6);
       r.density_kg_m3.push_back(1004.0);
@@ -145,8 +163,16 @@ TEST(Dynamic, SettlesOnTheSteadyGlide) {
     const SampleFlight f = steady_sample(p, pitch, r.buoyancy_drive_m3[5], 1004.0, 1.5e5);
     EXPECT_NEAR(s.depth_rate_m_s.back(), f.depth_rate_m_s, 1e-6);
     EXPECT_NEAR(s.speed_m_s.back(), f.speed_m_s, 1e-6);
-    // It accelerates over tens of seconds (added mass 0.20 m_g along the hull, drag ~ U).
-    EXPECT_LT(std::abs(s.depth_rate_m_s[5]), 0.9 * std::abs(f.depth_rate_m_s));
+    // From rest (the stalled first sample: u = w = 0) the glider first accelerates with the
+    // added masses alone: depth rate after t = 0.1 s ~ -F_n t (sin^2 / m_1 + cos^2 / m_3),
+    // m_1 = 1.20 m_g, m_3 = 1.92 m_g (lift and drag are still negligible).
+    const double Fn =
+        kGravity *
+        (1004.0 * (p.volume_m3 * (1 - p.eps_per_pa * 1.5e5) + r.buoyancy_drive_m3[0]) - p.mass_kg);
+    const double st = std::sin(pitch), ct = std::cos(pitch);
+    const double expected =
+        -Fn * 0.1 * (st * st / (1.2 * p.mass_kg) + ct * ct / (1.92 * p.mass_kg));
+    EXPECT_NEAR(s.depth_rate_m_s[1], expected, 0.01 * std::abs(expected));
   }
 }
 
