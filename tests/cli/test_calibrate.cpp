@@ -136,5 +136,24 @@ TEST(CliCalibrate, NoConvergenceExits1SayingWhy) {
   EXPECT_NE(r.err.find("did not converge after 1 iterations"), std::string::npos) << r.err;
 }
 
+TEST(CliCalibrate, SlocumG2FliesLikeOneInTheSixDof) {
+  // The calibrated vehicle, re-ballasted for ocean water as its YAML says, on a 10-80 m yo-yo
+  // at 22 deg in the East Sea: a Slocum's 0.2-0.4 m/s horizontally.
+  const fs::path d = temp_dir("g2");
+  std::ofstream(d / "run.yaml")
+      << "vehicle: {builtin: slocum-g2}\nocean: {builtin: east-sea-summer}\n"
+         "mission: {builtin: default, yoyo: {dive_depth_m: 80, climb_depth_m: 10, pitch_deg: "
+         "22}}\nsimulation: {builtin: default}\noutput: {builtin: default}\n";
+  const testing::CliResult r = run_glidekit("simulate '" + (d / "run.yaml").string() +
+                                            "' --set vehicle.hull.displaced_volume_m3=0.06830 "
+                                            "--cycles 1 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json s = nlohmann::json::parse(r.out);
+  EXPECT_FALSE(s["failed"].get<bool>()) << r.out;
+  EXPECT_GT(s["mean_horizontal_speed_m_s"].get<double>(), 0.2);
+  EXPECT_LT(s["mean_horizontal_speed_m_s"].get<double>(), 0.4);
+  fs::remove_all(d);
+}
+
 }  // namespace
 }  // namespace glidekit
