@@ -76,15 +76,21 @@ void print_table(const nlohmann::json& d) {
         d["speed_bias_m_s"].get<double>());
   else
     std::cout << "speed through water: not in the record\n";
-  std::cout << fmt::format("\n{:>5} {:>8} {:>8} {:>10} {:>10} {:>10}\n", "dive", "samples",
-                           "dur [s]", "rms [m/s]", "sm. [m/s]", "bias [m/s]");
+  std::cout << fmt::format("\n{:>5} {:>8} {:>8} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "dive",
+                           "samples", "dur [s]", "rms [m/s]", "sm. [m/s]", "bias [m/s]", "U rms",
+                           "U bias");
   for (const auto& dv : d["dives"])
-    std::cout << fmt::format("{:>5} {:>8} {:>8.0f} {:>10.4f} {:>10.4f} {:>+10.5f}\n",
-                             dv["dive"].get<int>(), dv["samples_used"].get<int>(),
-                             dv["end_time_s"].get<double>() - dv["start_time_s"].get<double>(),
-                             dv["depth_rate_rms_m_s"].get<double>(),
-                             dv["depth_rate_rms_smoothed_m_s"].get<double>(),
-                             dv["depth_rate_bias_m_s"].get<double>());
+    std::cout << fmt::format(
+        "{:>5} {:>8} {:>8.0f} {:>10.4f} {:>10.4f} {:>+10.5f} {:>10} {:>10}\n",
+        dv["dive"].get<int>(), dv["samples_used"].get<int>(),
+        dv["end_time_s"].get<double>() - dv["start_time_s"].get<double>(),
+        dv["depth_rate_rms_m_s"].get<double>(), dv["depth_rate_rms_smoothed_m_s"].get<double>(),
+        dv["depth_rate_bias_m_s"].get<double>(),
+        dv["speed_rms_m_s"].is_null() ? "-"
+                                      : fmt::format("{:.4f}", dv["speed_rms_m_s"].get<double>()),
+        dv["speed_bias_m_s"].is_null()
+            ? "-"
+            : fmt::format("{:+.4f}", dv["speed_bias_m_s"].get<double>()));
 }
 
 int run(Options& o) {

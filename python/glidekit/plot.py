@@ -40,6 +40,7 @@ __all__ = [
     "plot_steady_glide_angle",
     "plot_sweep",
     "plot_propulsion",
+    "plot_calibration",
     "plot_run_dir",
     "main",
 ]
@@ -495,6 +496,40 @@ def plot_propulsion(data: Any, path: str | os.PathLike | None = None):
 
 # ---- a results folder --------------------------------------------------------------------
 
+def plot_calibration(fit: Mapping[str, Any], path: str | os.PathLike | None = None):
+    """`glidekit calibrate --out DIR`'s fit.csv: the measured depth rate (its 15-sample running
+    mean) against the modelled one, and the modelled speed through water against the measured
+    one where the record has it; samples the fit used drawn solid, the rest faint."""
+    t, tl = _time_axis(_col(fit, "time_s") - float(_col(fit, "time_s")[0]))
+    used = _col(fit, "used") > 0.5
+    measured_speed = _col(fit, "measured_speed_m_s", required=False)
+    rows = 2 if measured_speed is not None else 1
+    fig, axes = plt.subplots(rows, 1, figsize=(9, 3.2 * rows), sharex=True, squeeze=False)
+    ax = axes[0][0]
+
+    def masked(y, keep):
+        y = np.array(y, dtype=float)
+        y[~keep] = np.nan
+        return y
+
+    meas = _col(fit, "smoothed_depth_rate_m_s", "measured_depth_rate_m_s")
+    model = _col(fit, "model_depth_rate_m_s")
+    ax.plot(t, meas, color="0.8", lw=0.6)
+    ax.plot(t, masked(meas, used), color="C0", lw=0.8, label="measured (running mean)")
+    ax.plot(t, masked(model, used), color="C1", lw=0.8, label="model")
+    ax.set_ylabel("depth rate (m/s, down)")
+    ax.legend(loc="upper right")
+    if measured_speed is not None:
+        ax = axes[1][0]
+        speed = _col(fit, "model_speed_m_s")
+        ax.plot(t, masked(measured_speed, used), color="C0", lw=0.8, label="measured")
+        ax.plot(t, masked(speed, used), color="C1", lw=0.8, label="model")
+        ax.set_ylabel("speed through water (m/s)")
+        ax.legend(loc="upper right")
+    axes[-1][0].set_xlabel(tl)
+    return _finish(fig, path)
+
+
 _SERIES_NAMES = ("timeseries.csv", "time_series.csv", "time-series.csv")
 
 
@@ -633,6 +668,10 @@ def plot_run_dir(folder: str | os.PathLike, log=print, depth: int = 2) -> list[P
         doc = load(p, read_json)
         if doc:
             draw(f"{p.stem}.png", plot_propulsion, doc)
+    if (d / "fit.csv").is_file():  # glidekit calibrate --out
+        fit = load(d / "fit.csv", read_csv)
+        if fit:
+            draw("calibration.png", plot_calibration, fit)
     # Flights in subfolders (the paper's cycle/ and propulsion/<case>/): their figures beside
     # their time series.
     if depth > 0:
@@ -653,7 +692,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     if len(args) != 1 or args[0] in ("-h", "--help"):
         print("usage: python3 -m glidekit.plot RUN_DIR\n\n"
               "Draws every figure the folder's results support (time_series.csv, ocean.json,\n"
-              "*ocean*.csv, *steady*.json, *steady*.csv, *sweep*.csv, *propulsion*.json) as\n"
+              "*ocean*.csv, *steady*.json, *steady*.csv, *sweep*.csv, *propulsion*.json,\n"
+              "fit.csv) as\n"
               "PNGs into the folder.",
               file=sys.stderr if len(args) != 1 else sys.stdout)
         return 0 if args and args[0] in ("-h", "--help") else 2

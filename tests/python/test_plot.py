@@ -300,3 +300,22 @@ def test_paper_md_gets_a_figures_section_once(tmp_path):
     assert text.startswith("# The paper\n\n| id | value |")
     assert text.count("## Figures") == 1
     assert "](ocean_profile.png)" in text
+
+
+def test_plot_calibration_from_cli_output(cli, tmp_path):
+    """glidekit calibrate --out DIR, then glidekit plot DIR: the depth-rate and speed panels."""
+    record = os.path.join(os.path.dirname(__file__), "..", "data", "glider",
+                          "gliderflight_data.csv")
+    out = tmp_path / "calib"
+    cli.run("calibrate", "--record", record, "--pressure-range-dbar", "10,35", "--out", out)
+    fit = plot.read_csv(out / "fit.csv")
+    fig = plot.plot_calibration(fit, out / "direct.png")
+    assert labels(fig) == [("", "depth rate (m/s, down)"),
+                           ("time (h)", "speed through water (m/s)")]
+    assert legend_texts(fig.axes[0]) == ["measured (running mean)", "model"]
+    assert legend_texts(fig.axes[1]) == ["measured", "model"]
+    plt.close(fig)
+    assert_png(out / "direct.png")
+    r = cli.run("plot", out)
+    assert_png(out / "calibration.png")
+    assert "calibration.png" in r.stdout

@@ -3,6 +3,7 @@
 // (docs/calibration.md), and the steady model against glidekit's own steady-glide solver.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -56,6 +57,48 @@ TEST(CalibrateSlocum, DynamicModelOnTheRealRecord) {
   expect_slocum_figures(c.result);
   // The dynamic model explains more of the depth rate than the steady one.
   EXPECT_LT(c.result.depth_rate_rms_smoothed_m_s, run("steady").result.depth_rate_rms_smoothed_m_s);
+}
+
+// The ADCP against the model per dive, leaving out the dives whose ADCP contradicts the
+// measured depth rate and pitch: the median glide angle asin(|w| / U_adcp) more than 15 deg
+// steeper than the pitch (a Slocum flies at 2-5 deg attack angle). The criterion uses the
+// measurements only, not the model.
+void expect_adcp_figures(const calibration::FitResult& f, const calibration::FlightRecord& r) {
+  const std::vector<int> dive = calibration::dive_index(r);
+  std::vector<int> rejected;
+  double ss = 0, sb = 0;
+  int n = 0;
+  for (const auto& d : f.dives) {
+    if (d.speed_samples == 0) continue;
+    std::vector<double> excess;
+    for (std::size_t i = 0; i < r.size(); ++i)
+      if (dive[i] == d.dive && f.used[i] && r.has_speed[i])
+        excess.push_back(
+            std::asin(std::min(1.0, std::abs(f.smoothed_depth_rate_m_s[i]) / r.speed_m_s[i])) -
+            std::abs(r.pitch_rad[i]));
+    std::nth_element(excess.begin(), excess.begin() + excess.size() / 2, excess.end());
+    if (excess[excess.size() / 2] > 15.0 * 3.14159265358979 / 180.0) {
+      rejected.push_back(d.dive);
+      continue;
+    }
+    ss += d.speed_samples * d.speed_rms_m_s * d.speed_rms_m_s;
+    sb += d.speed_samples * d.speed_bias_m_s;
+    n += d.speed_samples;
+  }
+  // One dive, the last (its ADCP reads ~0.2 m/s at a 0.15 m/s depth rate and 22 deg pitch).
+  EXPECT_EQ(rejected, std::vector<int>{18});
+  EXPECT_GT(n, 2800);
+  // The figures against the ADCP: RMS under 2.5 cm/s, bias within +/-0.5 cm/s
+  // (measured: 1.22 / +0.27 cm/s steady, 1.26 / +0.31 cm/s dynamic).
+  EXPECT_LT(std::sqrt(ss / n), 0.025);
+  EXPECT_LT(std::abs(sb / n), 0.005);
+  EXPECT_LT(std::sqrt(ss / n), 0.0135);
+}
+
+TEST(CalibrateSlocum, AdcpSpeedPerDive) {
+  const calibration::FlightRecord rec = io::read_flight_record(kSlocum);
+  expect_adcp_figures(run("steady").result, rec);
+  expect_adcp_figures(run("dynamic").result, rec);
 }
 
 TEST(CalibrateSlocum, FromTheLaboratoryDragItFindsTheSameFit) {

@@ -531,6 +531,16 @@ FitResult fit(const FlightRecord& r, const FlightParams& initial, double rho_ref
       b += e;
       ss += es * es;
       ++dr.samples_used;
+      if (r.has_speed[i]) {
+        const double eu = out.model.speed_m_s[i] - r.speed_m_s[i];
+        dr.speed_rms_m_s += eu * eu;
+        dr.speed_bias_m_s += eu;
+        ++dr.speed_samples;
+      }
+    }
+    if (dr.speed_samples > 0) {
+      dr.speed_rms_m_s = std::sqrt(dr.speed_rms_m_s / dr.speed_samples);
+      dr.speed_bias_m_s /= dr.speed_samples;
     }
     dr.depth_rate_rms_m_s = std::sqrt(s / dr.samples_used);
     dr.depth_rate_bias_m_s = b / dr.samples_used;

@@ -146,6 +146,8 @@ struct DiveResidual {
   int samples_used = 0;
   double depth_rate_rms_m_s = 0, depth_rate_bias_m_s = 0;  // model - measured (raw)
   double depth_rate_rms_smoothed_m_s = 0;
+  int speed_samples = 0;  // with a measured speed; the two below are 0 without
+  double speed_rms_m_s = 0, speed_bias_m_s = 0;
 };
 struct FitResult {
   FlightParams params;

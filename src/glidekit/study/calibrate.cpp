@@ -133,7 +133,10 @@ CalibrateOutput calibrate(const io::RunTree& tree, const calibration::FlightReco
                      {"samples_used", d.samples_used},
                      {"depth_rate_rms_m_s", d.depth_rate_rms_m_s},
                      {"depth_rate_rms_smoothed_m_s", d.depth_rate_rms_smoothed_m_s},
-                     {"depth_rate_bias_m_s", d.depth_rate_bias_m_s}});
+                     {"depth_rate_bias_m_s", d.depth_rate_bias_m_s},
+                     {"speed_samples", d.speed_samples},
+                     {"speed_rms_m_s", null_if_none(d.speed_samples, d.speed_rms_m_s)},
+                     {"speed_bias_m_s", null_if_none(d.speed_samples, d.speed_bias_m_s)}});
   const calibration::FlightParams& fp = r.params;
   out.doc = {
       {"record", record.source},
