@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <string>
 
 #include "glidekit/calibration/calibration.hpp"
 #include "glidekit/io/flight_record_csv.hpp"
@@ -129,6 +130,27 @@ TEST(CalibrateSlocum, FittedVehicleYamlReadsBackWithTheFittedValues) {
                 1e-8 * std::abs(c.result.parameters[k].value))
         << c.result.parameters[k].key;
   fs::remove_all(dir);
+}
+
+TEST(CalibrateSlocum, FittedMassWritesABallastOrLightensAComponent) {
+  for (const char* volume : {"0.06993", "0.06933"}) {  // 300 cc more (heavier) or less
+    const io::RunTree tree =
+        vehicle_tree(nullptr, "slocum-g2",
+                     {std::string("vehicle.hull.displaced_volume_m3=") + volume}, "calibrate");
+    CalibrateRequest q;
+    q.pressure_range_dbar = std::vector<double>{10, 35};
+    q.fit = {"mg"};
+    const calibration::FlightRecord rec = io::read_flight_record(kSlocum);
+    const CalibrateOutput c = calibrate(tree, rec, q);
+    const double fitted = c.result.parameters.at(0).value;
+    EXPECT_NEAR(fitted, 70.0 * std::stod(volume) / 0.0696323, 0.01) << volume;
+    const fs::path yaml = fs::temp_directory_path() / "glidekit-calibrate-mass.yaml";
+    std::ofstream(yaml) << c.vehicle_yaml;
+    const io::RunTree back = vehicle_tree(nullptr, yaml.string(), {}, "calibrate");
+    const CalibrateOutput again = calibrate(back, rec, q);
+    EXPECT_NEAR(again.result.parameters.at(0).initial, fitted, 1e-6) << c.vehicle_yaml;
+    fs::remove(yaml);
+  }
 }
 
 TEST(CalibrateSlocum, SteadySampleAgreesWithTheSteadyGlideSolver) {

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <memory>
+#include <string>
 
 #include "glidekit/actuators/buoyancy_engine.hpp"
 #include "glidekit/actuators/moving_mass.hpp"
@@ -97,14 +98,35 @@ CalibrateOutput calibrate(const io::RunTree& tree, const calibration::FlightReco
     fitted_list += fmt::format("{}{} = {} +/- {} {}", fitted_list.empty() ? "" : "; ", p.key,
                                num(p.value), fmt::format("{:.3g}", p.standard_error), p.unit);
     if (p.key == "mass_kg") {
+      // Heavier: a "calibration ballast" component at the CB. Lighter: the heaviest component
+      // gives up the difference (component masses cannot be negative).
+      const double delta = p.value - v.mass_kg();
       cfg::Node* comps = root.find("vehicle")->find("components");
-      const std::string ballast =
-          fmt::format("{{name: calibration ballast, mass_kg: {}, position_m: [{}, 0, 0]}}",
-                      num(p.value - v.mass_kg()), num(v.origin_station_m));
+      cfg::Node* heaviest = nullptr;
+      double heaviest_kg = 0.0;
       if (comps && comps->is_sequence())
-        comps->push_back(io::parse_yaml(ballast, "glidekit calibrate"));
-      else
-        io::apply_set(root, "vehicle.components=[" + ballast + "]");
+        for (cfg::Node& c : comps->items())
+          if (const cfg::Node* m = c.find("mass_kg"); m && m->is_scalar())
+            if (const double kg = std::stod(m->text()); kg > heaviest_kg) {
+              heaviest_kg = kg;
+              heaviest = &c;
+            }
+      if (delta < 0.0 && heaviest && heaviest_kg + delta >= 0.0) {
+        heaviest->set("mass_kg", cfg::Node::scalar(num(heaviest_kg + delta), {}));
+      } else if (delta < 0.0) {
+        throw RunError(
+            fmt::format("the fitted mass {} kg is below what the vehicle's components "
+                        "allow to remove",
+                        num(p.value)));
+      } else {
+        const std::string ballast =
+            fmt::format("{{name: calibration ballast, mass_kg: {}, position_m: [{}, 0, 0]}}",
+                        num(delta), num(v.origin_station_m));
+        if (comps && comps->is_sequence())
+          comps->push_back(io::parse_yaml(ballast, "glidekit calibrate"));
+        else
+          io::apply_set(root, "vehicle.components=[" + ballast + "]");
+      }
     } else {
       io::apply_set(root, fmt::format("vehicle.{}={}", p.key, num(p.value)));
     }
