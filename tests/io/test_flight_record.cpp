@@ -96,6 +96,10 @@ TEST(FlightRecordCsv, BadRecordsSayWhatAndWhere) {
   EXPECT_NE(m.find("rec.csv:2: density 1.02"), std::string::npos) << m;
   m = message_of(kHeader);
   EXPECT_NE(m.find("0 data row(s)"), std::string::npos) << m;
+  m = message_of(
+      "time_s,pressure_dbar,pitch_rad,buoyancy_drive_cm3,in_situ_density_kg_m3\n"
+      "0,1,-0.3,-200,1020\n1,1,-22,-200,1020\n");
+  EXPECT_NE(m.find("rec.csv:3: column 'pitch_rad': pitch -22 is beyond"), std::string::npos) << m;
   // A duplicate column.
   m = message_of(
       "time_s,time_s,pressure_dbar,pitch_deg,buoyancy_drive_cm3,in_situ_density_kg_m3\n");

@@ -174,6 +174,11 @@ calibration::FlightRecord parse_flight_record_csv(std::string_view text,
     else
       depth.push_back(value(col[Z]));
     r.pitch_rad.push_back(value(col[TH]));
+    if (std::abs(r.pitch_rad.back()) > 0.5 * std::numbers::pi)
+      throw InputError(fmt::format(
+          "{}:{}: column '{}': pitch {} is beyond +/-90 deg (a pitch in degrees in a _rad "
+          "column?)",
+          source, line_no, col[TH].name, fields[static_cast<std::size_t>(col[TH].index)]));
     r.buoyancy_drive_m3.push_back(value(col[BD]));
     if (col[RHO1].index >= 0)
       r.density_kg_m3.push_back(value(col[RHO1]));
