@@ -119,8 +119,8 @@ const bool registered = register_command(
      [](CLI::App& sub) -> Action {
        auto o = std::make_shared<Options>();
        sub.add_option("--record", o->record,
-                      "The flight record: CSV with columns named with their units "
-                      "(docs/calibration.md)")
+                      "The flight record: CSV with columns named with their units, or a "
+                      "trajectory NetCDF (.nc) (docs/calibration.md)")
            ->required();
        sub.add_option("--vehicle", o->vehicle,
                       "A built-in vehicle name or a vehicle YAML file (default slocum-g2)");

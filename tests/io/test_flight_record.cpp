@@ -1,5 +1,7 @@
 // Flight-record reader (io/flight_record_csv) on the real Slocum record and on broken copies.
 #include <gtest/gtest.h>
+#include <netcdf.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -105,6 +107,73 @@ TEST(FlightRecordCsv, BadRecordsSayWhatAndWhere) {
       "time_s,time_s,pressure_dbar,pitch_deg,buoyancy_drive_cm3,in_situ_density_kg_m3\n");
   EXPECT_NE(m.find("'time_s' appears twice"), std::string::npos) << m;
   EXPECT_THROW(read_flight_record("/nonexistent/rec.csv"), InputError);
+}
+
+// The Slocum record written as a trajectory NetCDF with CF standard names (pitch in degrees,
+// pressure in dbar, Slocum's m_ballast_pumped in cc), optionally without the buoyancy drive.
+fs::path write_nc(const calibration::FlightRecord& r, bool with_drive, const std::string& name) {
+  const fs::path p = fs::temp_directory_path() /
+                     ("glidekit-rec-" + std::to_string(::getpid()) + "-" + name + ".nc");
+  int id = 0, dim = 0;
+  EXPECT_EQ(nc_create(p.c_str(), NC_CLOBBER | NC_NETCDF4, &id), NC_NOERR);
+  nc_def_dim(id, "time", r.size(), &dim);
+  auto def = [&](const char* n, const char* sn, const char* units) {
+    int v = 0;
+    nc_def_var(id, n, NC_DOUBLE, 1, &dim, &v);
+    if (sn) nc_put_att_text(id, v, "standard_name", std::string(sn).size(), sn);
+    nc_put_att_text(id, v, "units", std::string(units).size(), units);
+    const double fill = NAN;
+    nc_put_att_double(id, v, "_FillValue", NC_DOUBLE, 1, &fill);
+    return v;
+  };
+  const int vt = def("time", "time", "seconds since 1970-01-01T00:00:00Z");
+  const int vp = def("pressure", "sea_water_pressure", "dbar");
+  const int vth = def("pitch", "platform_pitch_angle", "degrees");
+  const int vb = with_drive ? def("m_ballast_pumped", nullptr, "cc") : -1;
+  const int vr = def("density", "sea_water_density", "kg m-3");
+  const int vu = def("speed_through_water_adcp_m_s", nullptr, "m s-1");
+  nc_enddef(id);
+  std::vector<double> t = r.time_s, pr, th, bd, u;
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    pr.push_back(r.pressure_pa[i] * 1e-4);
+    th.push_back(r.pitch_rad[i] * 180.0 / 3.14159265358979323846);
+    bd.push_back(r.buoyancy_drive_m3[i] * 1e6);
+    u.push_back(r.has_speed[i] ? r.speed_m_s[i] : NAN);
+  }
+  pr[7] = NAN;  // a sample without pressure: skipped
+  nc_put_var_double(id, vt, t.data());
+  nc_put_var_double(id, vp, pr.data());
+  nc_put_var_double(id, vth, th.data());
+  if (with_drive) nc_put_var_double(id, vb, bd.data());
+  nc_put_var_double(id, vr, r.density_kg_m3.data());
+  nc_put_var_double(id, vu, u.data());
+  nc_close(id);
+  return p;
+}
+
+TEST(FlightRecordNc, TrajectoryNetcdfByStandardNames) {
+  const calibration::FlightRecord csv = read_flight_record(kSlocum);
+  const fs::path nc = write_nc(csv, true, "full");
+  const calibration::FlightRecord r = read_flight_record(nc);
+  ASSERT_EQ(r.size(), csv.size() - 1);  // the sample without pressure is skipped
+  EXPECT_EQ(r.line[7], 8);              // sample indices
+  for (std::size_t i : {0ul, 6ul, 100ul, 13000ul}) {
+    EXPECT_DOUBLE_EQ(r.time_s[i], csv.time_s[i + (i >= 7)]);
+    EXPECT_NEAR(r.pressure_pa[i], csv.pressure_pa[i + (i >= 7)], 1e-9);
+    EXPECT_NEAR(r.pitch_rad[i], csv.pitch_rad[i + (i >= 7)], 1e-14);
+    EXPECT_NEAR(r.buoyancy_drive_m3[i], csv.buoyancy_drive_m3[i + (i >= 7)], 1e-18);
+    EXPECT_EQ(r.has_speed[i], csv.has_speed[i + (i >= 7)]);
+  }
+  fs::remove(nc);
+  const fs::path bad = write_nc(csv, false, "nodrive");
+  try {
+    read_flight_record(bad);
+    ADD_FAILURE() << "no error without a buoyancy drive";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(bad.string() + ": no buoyancy drive"), std::string::npos)
+        << e.what();
+  }
+  fs::remove(bad);
 }
 
 }  // namespace

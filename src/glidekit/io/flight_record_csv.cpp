@@ -235,11 +235,7 @@ calibration::FlightRecord parse_flight_record_csv(std::string_view text,
 }
 
 calibration::FlightRecord read_flight_record(const std::filesystem::path& path) {
-  if (path.extension() == ".nc")
-    throw InputError(fmt::format(
-        "{}: NetCDF flight records are not read yet; export the variables to a CSV whose "
-        "column names carry their units (docs/calibration.md)",
-        path.string()));
+  if (path.extension() == ".nc") return read_flight_record_nc(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(fmt::format("{}: cannot open the flight record", path.string()));
   std::ostringstream ss;

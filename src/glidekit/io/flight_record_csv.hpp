@@ -26,8 +26,17 @@
 namespace glidekit::io {
 
 calibration::FlightRecord parse_flight_record_csv(std::string_view text, const std::string& source);
-/// By extension: .csv (and anything else that is not NetCDF). NetCDF (.nc) is not read yet
-/// (an InputError says so).
+/// Glider trajectory NetCDF (IOOS Glider DAC / OG1 style), 1-D variables along time found by
+/// CF standard_name and converted by their units: time (seconds since ...),
+/// sea_water_pressure (dbar, bar, Pa) or depth (m), platform_pitch_angle (degrees, radians),
+/// sea_water_density (in situ) or sea_water_temperature and sea_water_practical_salinity
+/// (TEOS-10). The buoyancy drive has no standard name: a variable buoyancy_drive_cm3,
+/// buoyancy_drive_m3, m_ballast_pumped or m_de_oil_vol (Slocum's, cc). Optional speed:
+/// speed_through_water_m_s or speed_through_water_adcp_m_s. Samples lacking a required value
+/// (fill or NaN: trajectory files interleave sensors) are skipped; `line` holds the sample
+/// index. Errors name the file and the variable.
+calibration::FlightRecord read_flight_record_nc(const std::filesystem::path& path);
+/// By extension: .nc is NetCDF, anything else CSV.
 calibration::FlightRecord read_flight_record(const std::filesystem::path& path);
 
 }  // namespace glidekit::io
