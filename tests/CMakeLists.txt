@@ -5,7 +5,7 @@ include(GoogleTest)
 glidekit_test(core      DEPS glidekit::core)
 glidekit_test(ocean     DEPS glidekit::ocean)
 glidekit_test(vehicle   DEPS glidekit::vehicle yaml-cpp)
-glidekit_test(hydro     DEPS glidekit::hydro yaml-cpp)
+glidekit_test(hydro     DEPS glidekit::hydro glidekit::ocean yaml-cpp)  # ocean: viscosity in the drag tests
 glidekit_test(analysis  DEPS glidekit::analysis yaml-cpp)
 glidekit_test(actuators DEPS glidekit::actuators)
 glidekit_test(control   DEPS glidekit::control)

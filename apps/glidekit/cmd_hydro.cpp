@@ -1,7 +1,8 @@
 // glidekit hydro: a vehicle's geometry, mass properties and hydrodynamic coefficients
 // (the document of study::hydro_doc, printed as JSON or as a report).
 //
-//   glidekit hydro [RUN.yaml | --vehicle NAME|FILE] [--set ...] [--density-kg-m3 RHO] [--json]
+//   glidekit hydro [RUN.yaml | --vehicle NAME|FILE] [--set ...] [--density-kg-m3 RHO]
+//                  [--speed-m-s U] [--temperature-c T] [--salinity-psu S] [--json]
 #include <fmt/format.h>
 
 #include <iostream>
@@ -21,6 +22,7 @@ struct Options {
   RunOptions run;
   std::string vehicle;
   double density_kg_m3 = 1025.0;
+  study::DragQuery drag;
 };
 
 void print_report(const json& d) {
@@ -62,6 +64,28 @@ void print_report(const json& d) {
   std::cout << "coefficients (SI)\n";
   for (const auto& [name, value] : d["coefficients"].items())
     std::cout << fmt::format("  {:<16} {:>14.6g}\n", name, value.get<double>());
+  const json& b = d["drag_breakdown"];
+  if (b.is_null()) return;
+  std::cout << fmt::format(
+      "\ndrag build-up, straight run at {} m/s ({} degC, {} psu: nu = {:.4g} m2/s, hull Re = "
+      "{:.3g})\n",
+      b["speed_m_s"].get<double>(), b["temperature_c"].get<double>(),
+      b["salinity_psu"].get<double>(), b["kinematic_viscosity_m2_s"].get<double>(),
+      b["hull_reynolds"].get<double>());
+  std::cout << fmt::format("  {:<34} {:>9} {:>11} {:>10} {:>7}\n", "component", "drag_n",
+                           "cd_area_m2", "cd_frontal", "share");
+  for (const auto& l : b["components"])
+    std::cout << fmt::format("  {:<34} {:>9.4f} {:>11.5f} {:>10.4f} {:>6.1f}%\n",
+                             l["name"].get<std::string>(), l["drag_n"].get<double>(),
+                             l["cd_area_m2"].get<double>(), l["cd_on_frontal_area"].get<double>(),
+                             100.0 * l["share"].get<double>());
+  std::cout << fmt::format("  {:<34} {:>9.4f} {:>11.5f} {:>10.4f} {:>6.1f}%\n", "total",
+                           b["total_drag_n"].get<double>(), b["total_cd_area_m2"].get<double>(),
+                           b["cd_on_frontal_area"].get<double>(), 100.0);
+  std::cout << fmt::format(
+      "  (cd_frontal: on the frontal area {:.5f} m2; induced drag is zero "
+      "in a straight run)\n",
+      b["frontal_area_m2"].get<double>());
 }
 
 const bool registered = register_command(
@@ -74,12 +98,21 @@ const bool registered = register_command(
        sub.add_option("--density-kg-m3", o->density_kg_m3,
                       "Water density for the coefficients and the mass excess (default 1025)")
            ->check(CLI::Range(900.0, 1100.0));
+       sub.add_option("--speed-m-s", o->drag.speed_m_s,
+                      "Speed of the drag breakdown's straight run (default 0.5)")
+           ->check(CLI::Range(1e-3, 10.0));
+       sub.add_option("--temperature-c", o->drag.temperature_c,
+                      "Water temperature for the viscosity of the drag breakdown (default 10)")
+           ->check(CLI::Range(-2.5, 40.0));
+       sub.add_option("--salinity-psu", o->drag.salinity_psu,
+                      "Water salinity for the viscosity of the drag breakdown (default 35)")
+           ->check(CLI::Range(0.0, 42.0));
        return [o] {
          const bool has_run = !o->run.run_file.empty();
          const io::RunTree run = has_run ? io::load_run(o->run.run_file) : io::RunTree();
          const io::RunTree tree =
              study::vehicle_tree(has_run ? &run : nullptr, o->vehicle, o->run.sets, "hydro");
-         const json doc = study::hydro_doc(tree, o->density_kg_m3);
+         const json doc = study::hydro_doc(tree, o->density_kg_m3, o->drag);
          if (o->run.json)
            print_json(doc);
          else

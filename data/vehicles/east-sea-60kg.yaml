@@ -51,6 +51,23 @@ fins:
     station_m: 1.32
     movable: true
     max_deflection_deg: 30
+appendages:
+  # Drag-only appendages (hydro/drag_buildup.hpp: D = 1/2 rho (C_D A) u|u| at the position).
+  # The paper's figures (not in the text we have) may show more; only what the text names is
+  # here. No antenna mast: the GPS/Iridium antenna is taken to sit in the rudder fin, as on
+  # the Slocum the design is based on (CHOICE; a mast would add drag and a nose-up moment).
+  # CHOICE: the Tecnadyne Model 300 class thruster at the tail, idle while gliding: a locked
+  # 0.10 m propeller whose blades cover ~30 % of the disc at C_D ~ 1.2 (a flat plate broadside,
+  # Hoerner 1965, ch. 3) = 0.0028 m2, plus the friction of its duct and hub ~0.0005 m2.
+  - name: thruster (locked propeller, duct)
+    cd_area_m2: 0.0033
+    position_m: [1.534, 0.0, 0.0]
+  # CHOICE: an unpumped CTD (the paper's glider observes T and S; Slocum-class sensor) as a
+  # 5 cm cylinder standing out of the hull top at station 0.40 m, axial C_D ~ 0.8 on its
+  # frontal area pi (0.025)^2 (a blunt short cylinder, Hoerner 1965, ch. 3) = 0.0016 m2.
+  - name: CTD
+    cd_area_m2: 0.0016
+    position_m: [0.40, 0.0, -0.15]
 components:
   # CHOICE: masses and stations of a plausible internal layout adding to 50 kg fixed (+10 kg
   # moving battery = 60 kg). Stations are metres aft of the nose tip; z is positive down.
@@ -104,4 +121,9 @@ thruster:
   position_m: [1.534, 0.0, 0.0]
   axis: [1.0, 0.0, 0.0]
 hydro:
+  # Prestero's geometry method; the axial drag is the drag build-up (ITTC-1957 friction at the
+  # local Reynolds number, Hoerner form factor, profile and induced drag of the wings and
+  # rudder, the appendages above; docs/hydrodynamics.md, "Drag build-up"). CHOICE: span
+  # efficiency 0.8, as Merckelbach et al. (2019) use for Slocum.
   model: prestero
+  span_efficiency: 0.8

@@ -19,6 +19,7 @@ namespace glidekit::analysis {
 namespace {
 
 constexpr double kRho = 1025.0;
+constexpr double kNu = 1.35e-6;  // kinematic viscosity, m^2/s (10 degC, 35 psu)
 constexpr double kDeg = kDegToRad;
 
 // validation.md sec. 3: hull 40 kg + 1 kg ballast at the origin, a 9 kg moving mass at
@@ -48,7 +49,7 @@ hydro::LiftDragParams slocum_params() {
 
 SteadyGlide slocum(double travel_m = 0.2) {
   return SteadyGlide(slocum_vehicle(travel_m),
-                     std::make_shared<hydro::LiftDragModel>(slocum_params()), kRho);
+                     std::make_shared<hydro::LiftDragModel>(slocum_params()), kRho, kNu);
 }
 
 void expect_within(double value, double reference, double fraction, const char* what) {
@@ -160,7 +161,7 @@ void check_equilibrium(const vehicle::Vehicle& v, const hydro::HydroModel& model
   nu(0) = g.speed_m_s * std::cos(g.angle_of_attack_rad);
   nu(2) = g.speed_m_s * std::sin(g.angle_of_attack_rad);
   const Vector6 tau =
-      model.forces(nu, rho, {}) - hydro::coriolis_added_mass(model.added_mass(rho), nu);
+      model.forces(nu, rho, kNu, {}) - hydro::coriolis_added_mass(model.added_mass(rho), nu);
   const Vector3 down(-std::sin(g.pitch_rad), 0.0, std::cos(g.pitch_rad));  // Fossen eq. 4.6
   const double m = v.mass_kg();
   const Vector3 r_g = vehicle::center_of_gravity(
@@ -181,7 +182,7 @@ void check_equilibrium(const vehicle::Vehicle& v, const hydro::HydroModel& model
 TEST(SteadyGlide, EquilibriumBalancesForcesAndMoments) {
   const vehicle::Vehicle v = slocum_vehicle();
   const auto model = std::make_shared<hydro::LiftDragModel>(slocum_params());
-  const SteadyGlide s(v, model, kRho);
+  const SteadyGlide s(v, model, kRho, kNu);
   check_equilibrium(v, *model, kRho, s.from_speed_and_glide_angle(0.4, -30 * kDeg));
   check_equilibrium(v, *model, kRho, s.from_net_mass_and_pitch(-0.2, 28 * kDeg));
 
@@ -200,7 +201,7 @@ TEST(SteadyGlide, EquilibriumBalancesForcesAndMoments) {
   r.displaced_volume_m3 = 30.51 / 1030.0;
   r.buoyancy_engine.r_m = Vector3(0.3, 0, 0);
   const auto remus = std::make_shared<hydro::CoefficientModel>("coefficients", c, 1030.0);
-  const SteadyGlide sr(r, remus, 1030.0);
+  const SteadyGlide sr(r, remus, 1030.0, kNu);
   const ShallowestGlide sh = sr.shallowest_glide(Direction::Dive);
   ASSERT_TRUE(sh.feasible) << sh.reason;
   std::printf("REMUS-like coefficients: shallowest dive %.2f deg at alpha %.2f deg\n",
@@ -266,7 +267,7 @@ SteadyGlide load_builtin(const std::string& name, double rho, double* mass_kg = 
   const vehicle::Vehicle v = vehicle::read_vehicle(r);
   if (mass_kg) *mass_kg = v.mass_kg();
   cfg::Reader h = r.section("hydro");
-  return SteadyGlide(v, hydro::read_hydro_model(h, v, rho), rho);
+  return SteadyGlide(v, hydro::read_hydro_model(h, v, rho), rho, kNu);
 }
 
 TEST(SteadyGlide, SlocumLikeYaml) {

@@ -38,7 +38,11 @@ TEST(CliHydro, RemusJsonCarriesGeometryMassAndCoefficients) {
   EXPECT_EQ(doc["hydro_model"], "prestero");
   const auto& c = doc["coefficients"];
   EXPECT_NEAR(c["Z_wdot"].get<double>(), -35.5, 0.05 * 35.5);
-  EXPECT_NEAR(c["X_uu"].get<double>(), -1.62, 0.10 * 1.62);
+  // The axial drag is the drag build-up, not a constant X_uu (0 in the model's set): its
+  // equivalent -D/U^2 at REMUS's 1.5 m/s is -1.98 kg/m, 22 % above the thesis's -1.62, whose
+  // constant skin friction lies below the ITTC line at REMUS's Reynolds number
+  // (test_drag_buildup.cpp; Prestero's method itself still gives -1.62, test_prestero.cpp).
+  EXPECT_EQ(c["X_uu"].get<double>(), 0.0);
   EXPECT_NEAR(c["Y_vv"].get<double>(), -131.0, 0.05 * 131.0);
   EXPECT_EQ(c.size(), 44u);
 }
@@ -60,6 +64,53 @@ TEST(CliHydro, BuiltInGlidersRunAndReport) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("coefficients (SI)"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("Y_uudr"), std::string::npos) << r.out;
+}
+
+TEST(CliHydro, DragBreakdownAtAGivenSpeed) {
+  const CliResult r =
+      run_glidekit("hydro --vehicle east-sea-60kg --speed-m-s 0.5 --density-kg-m3 1025 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto doc = nlohmann::json::parse(r.out);
+  const auto& b = doc["drag_breakdown"];
+  ASSERT_TRUE(b.is_object()) << doc.dump(2);
+  EXPECT_EQ(b["speed_m_s"].get<double>(), 0.5);
+  double sum = 0, share = 0;
+  for (const auto& c : b["components"]) {
+    sum += c["drag_n"].get<double>();
+    share += c["share"].get<double>();
+    EXPECT_TRUE(c.contains("cd_area_m2") && c.contains("cd_on_frontal_area")) << c.dump();
+  }
+  EXPECT_NEAR(sum, b["total_drag_n"].get<double>(), 1e-9);
+  EXPECT_NEAR(share, 1.0, 1e-9);
+  EXPECT_GT(b["cd_on_frontal_area"].get<double>(), 0.2);
+  EXPECT_LT(b["cd_on_frontal_area"].get<double>(), 0.4);
+  EXPECT_EQ(b["components"].back()["name"], "CTD");
+  // The report prints the table; the lift-drag model has no build-up.
+  CliResult t = run_glidekit("hydro --vehicle east-sea-60kg --speed-m-s 0.5");
+  ASSERT_EQ(t.exit_code, 0) << t.err;
+  EXPECT_NE(t.out.find("drag build-up, straight run at 0.5 m/s"), std::string::npos) << t.out;
+  EXPECT_NE(t.out.find("thruster (locked propeller, duct)"), std::string::npos) << t.out;
+  t = run_glidekit("hydro --vehicle slocum-like --json");
+  ASSERT_EQ(t.exit_code, 0) << t.err;
+  EXPECT_TRUE(nlohmann::json::parse(t.out)["drag_breakdown"].is_null());
+}
+
+TEST(CliHydro, BadAppendageExitsTwoWithPlaceAndKey) {
+  const fs::path p =
+      write_vehicle("app.yaml",
+                    "name: bad\n"
+                    "hull: {type: cylinder, length_m: 1.0, diameter_m: 0.2}\n"
+                    "appendages:\n"
+                    "  - {name: mast, cd_area_m2: 0.004, position_m: [0.5, 0, -0.3]}\n"
+                    "  - {name: ctd, cd_area_m2: zero, position_m: [0.5, 0, 0]}\n"
+                    "components:\n"
+                    "  - {name: shell, mass_kg: 3, position_m: [0.5, 0, 0.01]}\n"
+                    "hydro: {model: prestero}\n");
+  const CliResult r = run_glidekit("hydro --vehicle '" + p.string() + "'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(p.string() + ":5:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("vehicle.appendages[1].cd_area_m2"), std::string::npos) << r.err;
+  fs::remove(p);
 }
 
 TEST(CliHydro, SetOverridesTheVehicle) {

@@ -18,6 +18,7 @@
 #include "glidekit/dynamics/dynamics.hpp"
 #include "glidekit/io/run_file.hpp"
 #include "glidekit/io/sim_config.hpp"
+#include "glidekit/ocean/viscosity.hpp"
 #include "glidekit/sim/simulator.hpp"
 
 namespace glidekit {
@@ -72,7 +73,8 @@ void check_agreement_and_mirror(const char* run_text, const char* label) {
                     ca = col(d, "angle_of_attack_deg"), cs = col(d, "speed_through_water_m_s"),
                     cg = col(d, "glide_angle_deg"), cph = col(d, "phase"),
                     cr = col(d, "density_kg_m3"), cm = col(d, "net_mass_kg"),
-                    cc = col(d, "cycles_completed");
+                    cc = col(d, "cycles_completed"), ct = col(d, "temperature_c"),
+                    csp = col(d, "salinity_psu");
   double worst_v = 0, worst_a = 0, worst_g = 0;
   double sum_v[2] = {0, 0}, sum_p[2] = {0, 0};
   int count[2] = {0, 0};
@@ -83,7 +85,8 @@ void check_agreement_and_mirror(const char* run_text, const char* label) {
     sum_v[phase] += x[cs];
     sum_p[phase] += std::abs(x[cp]);
     ++count[phase];
-    const analysis::SteadyGlide sg(*f.run.model.vehicle, f.run.model.hydro, x[cr]);
+    const analysis::SteadyGlide sg(*f.run.model.vehicle, f.run.model.hydro, x[cr],
+                                   ocean::kinematic_viscosity(x[csp], x[ct], x[cr]));
     const analysis::GlideSolution s = sg.from_net_mass_and_pitch(x[cm], x[cp] * kDegToRad);
     ASSERT_TRUE(s.feasible) << s.reason;
     worst_v = std::max(worst_v, std::abs(x[cs] / s.speed_m_s - 1));
@@ -144,7 +147,9 @@ TEST(SimulateAgreement, PitchTrimComesFromTheWaterTheRunFliesIn) {
   r.model.finalize();
   const vehicle::Vehicle& v = *r.model.vehicle;
   const auto& y = r.model.control.yoyo;
-  const analysis::SteadyGlide sg(v, r.model.hydro, w.density_kg_m3);
+  const analysis::SteadyGlide sg(
+      v, r.model.hydro, w.density_kg_m3,
+      ocean::kinematic_viscosity(w.salinity_psu, w.temperature_c, w.density_kg_m3));
   const double V_hull = dynamics::hull_volume(v, w.pressure_dbar, w.temperature_c);
   const auto expected = [&](double dv, double theta) {
     const analysis::GlideSolution s =

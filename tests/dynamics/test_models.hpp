@@ -41,7 +41,7 @@ class AddedMassOnly : public hydro::HydroModel {
     M(2, 4) = M(4, 2) = -2.2;
     return (rho / 1025.0) * M;
   }
-  Vector6 forces(const Vector6&, double, const hydro::Surfaces&) const noexcept override {
+  Vector6 forces(const Vector6&, double, double, const hydro::Surfaces&) const noexcept override {
     return Vector6::Zero();
   }
   std::vector<std::pair<std::string, double>> report(double) const override { return {}; }
@@ -51,7 +51,7 @@ class AddedMassOnly : public hydro::HydroModel {
 class SimpleGliderHydro : public AddedMassOnly {
  public:
   std::string_view name() const override { return "simple-glider"; }
-  Vector6 forces(const Vector6& nu_r, double rho,
+  Vector6 forces(const Vector6& nu_r, double rho, double /*nu*/,
                  const hydro::Surfaces& s) const noexcept override {
     const double k = rho / 1025.0;
     Vector6 tau;

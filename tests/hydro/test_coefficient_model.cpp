@@ -10,6 +10,8 @@
 namespace glidekit::hydro {
 namespace {
 
+constexpr double kNu = 1.35e-6;  // kinematic viscosity, m^2/s (no drag build-up here: unused)
+
 // Prestero 2001, sec. 3.8: the hydrodynamic sums with the *total* coefficients, written out
 // independently of the model (no added-mass inertia: nu_dot = 0). Fin terms with u|u|.
 Vector6 prestero_sum(const Coefficients& c, const Vector6& nu, const Surfaces& s) {
@@ -61,7 +63,7 @@ TEST(CoefficientModel, ForcesMinusCoriolisIsPresteroSumForBodyOfRevolution) {
     const Surfaces s{0.1 * (trial % 5 - 2), -0.05 * (trial % 3 - 1)};
     for (int k = 0; k < 20; ++k) {
       const Vector6 nu = random_nu(gen);
-      const Vector6 lhs = model.forces(nu, 1030.0, s) - coriolis_added_mass(M_A, nu);
+      const Vector6 lhs = model.forces(nu, 1030.0, kNu, s) - coriolis_added_mass(M_A, nu);
       const Vector6 rhs = prestero_sum(c, nu, s);
       for (int i = 0; i < 6; ++i)
         EXPECT_NEAR(lhs(i), rhs(i), 1e-10 * (1.0 + std::fabs(rhs(i)))) << "component " << i;
@@ -83,7 +85,7 @@ TEST(CoefficientModel, GeneralAddedMassKeepsMunkRollingMoment) {
     const double v = nu(1), w = nu(2), q = nu(4), r = nu(5);
     Vector6 rhs = prestero_sum(c, nu, {});
     rhs(3) += (m22 - m33) * v * w + (m26 + m35) * (w * r - v * q) + (m55 - m66) * q * r;
-    const Vector6 lhs = model.forces(nu, 1025.0, {}) - coriolis_added_mass(M_A, nu);
+    const Vector6 lhs = model.forces(nu, 1025.0, kNu, {}) - coriolis_added_mass(M_A, nu);
     for (int i = 0; i < 6; ++i)
       EXPECT_NEAR(lhs(i), rhs(i), 1e-10 * (1.0 + std::fabs(rhs(i)))) << "component " << i;
   }
@@ -138,7 +140,8 @@ TEST(CoefficientModel, ForcesScaleWithDensity) {
   const Coefficients c = random_set(gen, false);
   const CoefficientModel model("coefficients", c, 1000.0);
   const Vector6 nu = random_nu(gen);
-  EXPECT_TRUE(model.forces(nu, 1025.0, {}).isApprox(1.025 * model.forces(nu, 1000.0, {}), 1e-14));
+  EXPECT_TRUE(
+      model.forces(nu, 1025.0, kNu, {}).isApprox(1.025 * model.forces(nu, 1000.0, kNu, {}), 1e-14));
 }
 
 }  // namespace

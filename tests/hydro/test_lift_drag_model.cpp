@@ -28,7 +28,7 @@ TEST(LiftDragModel, VerticalPlaneComponents) {
     Vector6 nu = Vector6::Zero();
     nu(0) = V * std::cos(a);
     nu(2) = V * std::sin(a);
-    const Vector6 f = m.forces(nu, 1025, {});
+    const Vector6 f = m.forces(nu, 1025, 1.35e-6, {});
     const double L = 132.5 * a * V * V, D = (2.15 + 25 * a * a) * V * V;
     const double M = -100 * a * V * V;
     EXPECT_NEAR(f(0), -D * std::cos(a) + L * std::sin(a), 1e-14);
@@ -48,7 +48,7 @@ TEST(LiftDragModel, DragOpposesVelocityAndForcesAreOrthogonal) {
   const double V = v.norm();
   const double a = std::atan2(v(2), v(0)), b = std::asin(v(1) / V);
   const double D = (2.15 + 25 * a * a) * V * V, L = 132.5 * a * V * V, SF = -20 * b * V * V;
-  const Vector3 F = m.forces(nu, 1025, {}).head<3>();
+  const Vector3 F = m.forces(nu, 1025, 1.35e-6, {}).head<3>();
   EXPECT_NEAR(F.dot(v) / V, -D, 1e-13);  // drag along -v
   EXPECT_NEAR(F.norm(), std::sqrt(D * D + L * L + SF * SF), 1e-13);
   // Lift is perpendicular to v and to the body y axis' projection: it lies along e3.
@@ -64,7 +64,7 @@ TEST(LiftDragModel, SideslipMomentsAndDamping) {
   nu.tail<3>() = Vector3(0.02, -0.01, 0.03);
   const double V2 = nu.head<3>().squaredNorm(), V = std::sqrt(V2);
   const double b = std::asin(nu(1) / V);
-  const Vector6 f = m.forces(nu, 1025, {});
+  const Vector6 f = m.forces(nu, 1025, 1.35e-6, {});
   // At alpha = 0: e1 = (cb, sb, 0), e2 = (-sb, cb, 0), e3 = (0, 0, 1).
   const double T1 = -6 * b * V2, T3 = 15 * b * V2;
   EXPECT_NEAR(f(3), T1 * std::cos(b) - 50 * 0.02 * V2, 1e-14);
@@ -80,8 +80,9 @@ TEST(LiftDragModel, AddedMassAndDensity) {
   EXPECT_TRUE(M.isApprox(Matrix6(d.asDiagonal()), 0.0));
   Vector6 nu = Vector6::Zero();
   nu(0) = 0.3, nu(2) = 0.01;
-  EXPECT_TRUE(m.forces(nu, 2050, {}).isApprox(2.0 * m.forces(nu, 1025, {}), 1e-14));
-  EXPECT_TRUE(m.forces(Vector6::Zero(), 1025, {}).isZero(0.0));
+  EXPECT_TRUE(
+      m.forces(nu, 2050, 1.35e-6, {}).isApprox(2.0 * m.forces(nu, 1025, 1.35e-6, {}), 1e-14));
+  EXPECT_TRUE(m.forces(Vector6::Zero(), 1025, 1.35e-6, {}).isZero(0.0));
   // The Munk moment of the steady glide comes from C_A: (m_f3 - m_f1) u w (L&G 2001, sec. IV).
   const Vector6 munk = -coriolis_added_mass(M, nu);
   EXPECT_NEAR(munk(4), (70 - 5) * 0.3 * 0.01, 1e-15);

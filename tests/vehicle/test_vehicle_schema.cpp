@@ -129,6 +129,37 @@ TEST(VehicleSchema, AGoodLayoutLoads) {
   EXPECT_NEAR(v.origin_station_m, 0.5, 1e-12);
 }
 
+TEST(VehicleSchema, AppendagesLoadInBodyCoordinatesAndBadOnesSayWhere) {
+  const Vehicle v = read_text(std::string(kGood) +
+                              "appendages:\n"
+                              "  - {name: mast, cd_area_m2: 0.004, position_m: [0.8, 0.0, -0.3]}\n"
+                              "  - {name: ctd, cd_area_m2: 0.0016, station_m: 0.3}\n");
+  ASSERT_EQ(v.appendages.size(), 2u);
+  EXPECT_EQ(v.appendages[0].name, "mast");
+  EXPECT_NEAR(v.appendages[0].cd_area_m2, 0.004, 1e-15);
+  EXPECT_NEAR(v.appendages[0].r_m.x(), 0.5 - 0.8, 1e-12);  // x = station_CB - station
+  EXPECT_NEAR(v.appendages[0].r_m.z(), -0.3, 1e-12);
+  EXPECT_NEAR(v.appendages[1].r_m.x(), 0.2, 1e-12);
+  // A negative drag area: file:line and the key path.
+  std::string e = error_of(std::string(kGood) +
+                           "appendages:\n"
+                           "  - {name: mast, cd_area_m2: -0.004, position_m: [0.8, 0, -0.3]}\n");
+  EXPECT_NE(e.find("bad.yaml:8:"), std::string::npos) << e;
+  EXPECT_NE(e.find("vehicle.appendages[0].cd_area_m2"), std::string::npos) << e;
+  // No position.
+  e = error_of(std::string(kGood) + "appendages:\n  - {name: mast, cd_area_m2: 0.004}\n");
+  EXPECT_NE(e.find("vehicle.appendages[0]"), std::string::npos) << e;
+  EXPECT_NE(e.find("station_m"), std::string::npos) << e;
+  // A position with two values; a station far behind the tail.
+  e = error_of(std::string(kGood) +
+               "appendages:\n  - {name: mast, cd_area_m2: 0.004, position_m: [0.8, 0]}\n");
+  EXPECT_NE(e.find("vehicle.appendages[0].position_m"), std::string::npos) << e;
+  e = error_of(std::string(kGood) +
+               "appendages:\n  - {name: tow, cd_area_m2: 0.004, position_m: [3.0, 0, 0]}\n");
+  EXPECT_NE(e.find("vehicle.appendages[0].position_m"), std::string::npos) << e;
+  EXPECT_NE(e.find("aft of the tail"), std::string::npos) << e;
+}
+
 TEST(VehicleSchema, ImpossibleLayoutsAreRejectedWithTheirPlace) {
   auto replace = [](std::string s, const std::string& from, const std::string& to) {
     s.replace(s.find(from), from.size(), to);

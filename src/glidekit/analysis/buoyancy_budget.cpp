@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "glidekit/core/error.hpp"
+#include "glidekit/ocean/viscosity.hpp"
 
 namespace glidekit::analysis {
 
@@ -76,8 +77,10 @@ BudgetResult buoyancy_budget(const vehicle::Vehicle& v,
   r.neutral_mass_range_kg = mn_max - mn_min;
 
   // Control margin: the net mass for the minimum useful horizontal speed at the mission pitch.
-  const double rho0 = ocean.water_at(0.0).density_kg_m3;
-  const SteadyGlide glide(v, hydro, rho0);
+  const ocean::WaterProperties w0 = ocean.water_at(0.0);
+  const double rho0 = w0.density_kg_m3;
+  const SteadyGlide glide(v, hydro, rho0,
+                          ocean::kinematic_viscosity(w0.salinity_psu, w0.temperature_c, rho0));
   if (req.margin_kg) {
     r.margin_kg = *req.margin_kg;
     r.margin_source = "given";

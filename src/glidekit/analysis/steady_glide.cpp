@@ -76,11 +76,13 @@ const char* dir_word(int s) {
 }  // namespace
 
 SteadyGlide::SteadyGlide(const vehicle::Vehicle& v, std::shared_ptr<const hydro::HydroModel> model,
-                         double rho_kg_m3)
-    : v_(v), model_(std::move(model)), rho_(rho_kg_m3) {
+                         double rho_kg_m3, double nu_m2_s)
+    : v_(v), model_(std::move(model)), rho_(rho_kg_m3), nu_(nu_m2_s) {
   if (!model_) throw InputError("steady glide: no hydrodynamic model");
   if (!(rho_ > 0.0) || !std::isfinite(rho_))
     throw InputError(fmt::format("steady glide: density must be positive, got {}", rho_));
+  if (!(nu_ > 0.0) || !std::isfinite(nu_))
+    throw InputError(fmt::format("steady glide: viscosity must be positive, got {}", nu_));
   M_A_ = model_->added_mass(rho_);
 }
 
@@ -90,7 +92,7 @@ SteadyGlide::Hydro SteadyGlide::hydro_at(double alpha, double V) const {
   nu(0) = V * std::cos(alpha);
   nu(2) = V * std::sin(alpha);
   const Vector6 tau =
-      model_->forces(nu, rho_, hydro::Surfaces{}) - hydro::coriolis_added_mass(M_A_, nu);
+      model_->forces(nu, rho_, nu_, hydro::Surfaces{}) - hydro::coriolis_added_mass(M_A_, nu);
   return {tau(0), tau(2), tau(4)};
 }
 

@@ -77,9 +77,10 @@ enum class Direction { Dive, Climb };
 
 class SteadyGlide {
  public:
-  /// The vehicle, its hydrodynamics and the water density (kg/m^3) it glides in.
+  /// The vehicle, its hydrodynamics and the water it glides in: density (kg/m^3) and
+  /// kinematic viscosity (m^2/s, ocean::kinematic_viscosity; for Reynolds-dependent drag).
   SteadyGlide(const vehicle::Vehicle& v, std::shared_ptr<const hydro::HydroModel> model,
-              double rho_kg_m3);
+              double rho_kg_m3, double nu_m2_s);
 
   /// (a) (m0, theta) => V, alpha, xi, trim.
   GlideSolution from_net_mass_and_pitch(double net_mass_kg, double pitch_rad) const;
@@ -90,10 +91,11 @@ class SteadyGlide {
   /// (c) the glide angle that maximizes V cos(xi) for this m0 (m0 > 0 dives, m0 < 0 climbs).
   GlideSolution max_horizontal_speed(double net_mass_kg) const;
   /// (c) the shallowest steady glide, evaluated at speed V (independent of V when the forces
-  /// scale with V^2, as in every built-in model).
+  /// scale with V^2; with Reynolds-dependent friction, `prestero`, it varies slowly with V).
   ShallowestGlide shallowest_glide(Direction dir, double speed_m_s = 0.5) const;
 
   double density() const { return rho_; }
+  double viscosity() const { return nu_; }
 
  private:
   struct Hydro {
@@ -118,6 +120,7 @@ class SteadyGlide {
   vehicle::Vehicle v_;
   std::shared_ptr<const hydro::HydroModel> model_;
   double rho_;
+  double nu_;
   Matrix6 M_A_;
 };
 

@@ -58,8 +58,8 @@ Coefficients added_mass_parts(const Coefficients& c) {
 }
 
 CoefficientModel::CoefficientModel(std::string name, const Coefficients& totals,
-                                   double rho_ref_kg_m3)
-    : name_(std::move(name)), totals_(totals), rho_ref_(rho_ref_kg_m3) {
+                                   double rho_ref_kg_m3, DragBuildup drag)
+    : name_(std::move(name)), totals_(totals), rho_ref_(rho_ref_kg_m3), drag_(std::move(drag)) {
   const Coefficients parts = added_mass_parts(totals);
   for (const auto& f : kCoefficientFields) residual_.*f.member = totals.*f.member - parts.*f.member;
   const AddedMasses a = added_masses_of(totals);
@@ -78,7 +78,7 @@ Matrix6 CoefficientModel::added_mass(double rho_kg_m3) const {
   return M_A_ref_ * (rho_kg_m3 / rho_ref_);
 }
 
-Vector6 CoefficientModel::forces(const Vector6& nu_r, double rho_kg_m3,
+Vector6 CoefficientModel::forces(const Vector6& nu_r, double rho_kg_m3, double nu_m2_s,
                                  const Surfaces& surfaces) const noexcept {
   // Prestero 2001, sec. 3.8 force sums, with the added-mass parts removed (header).
   const Coefficients& c = residual_;
@@ -97,7 +97,10 @@ Vector6 CoefficientModel::forces(const Vector6& nu_r, double rho_kg_m3,
            c.M_vp * v * p + c.M_rp * r * p + c.M_uuds * uu * ds;
   tau(5) = c.N_vv * v * std::abs(v) + c.N_rr * r * std::abs(r) + c.N_uv * u * v + c.N_ur * u * r +
            c.N_wp * w * p + c.N_pq * p * q + c.N_uudr * uu * dr;
-  return tau * (rho_kg_m3 / rho_ref_);
+  tau *= rho_kg_m3 / rho_ref_;
+  // The drag build-up at the local speed, density and viscosity (drag_buildup.hpp).
+  if (!drag_.empty()) tau += drag_.forces(nu_r, rho_kg_m3, nu_m2_s);
+  return tau;
 }
 
 std::vector<std::pair<std::string, double>> CoefficientModel::report(double rho_kg_m3) const {

@@ -30,7 +30,10 @@
 // m33 > m22). Departure from Prestero: fin lift terms use u|u| in place of u^2 (identical for
 // u >= 0, and the lift reverses sign when the flow does).
 //
-// Coefficients hold at `rho_ref_kg_m3`; every term scales with rho / rho_ref.
+// Coefficients hold at `rho_ref_kg_m3`; every term scales with rho / rho_ref. An optional
+// DragBuildup (hydro/drag_buildup.hpp: Reynolds-dependent friction, form, induced and
+// appendage drag) adds its force at the local speed, density and viscosity; `prestero` uses
+// it in place of a constant X_uu (hydro_schema.hpp).
 #pragma once
 
 #include <string>
@@ -39,6 +42,7 @@
 #include <vector>
 
 #include "glidekit/hydro/coefficients.hpp"
+#include "glidekit/hydro/drag_buildup.hpp"
 #include "glidekit/hydro/hydro_model.hpp"
 
 namespace glidekit::hydro {
@@ -50,11 +54,12 @@ Coefficients added_mass_parts(const Coefficients& c);
 class CoefficientModel final : public HydroModel {
  public:
   /// `name` is "prestero" or "coefficients"; `totals` are Prestero-style totals at rho_ref.
-  CoefficientModel(std::string name, const Coefficients& totals, double rho_ref_kg_m3);
+  CoefficientModel(std::string name, const Coefficients& totals, double rho_ref_kg_m3,
+                   DragBuildup drag = {});
 
   std::string_view name() const override { return name_; }
   Matrix6 added_mass(double rho_kg_m3) const override;
-  Vector6 forces(const Vector6& nu_r, double rho_kg_m3,
+  Vector6 forces(const Vector6& nu_r, double rho_kg_m3, double nu_m2_s,
                  const Surfaces& surfaces) const noexcept override;
   std::vector<std::pair<std::string, double>> report(double rho_kg_m3) const override;
 
@@ -62,6 +67,8 @@ class CoefficientModel final : public HydroModel {
   /// totals - added_mass_parts(totals): what forces() uses.
   const Coefficients& residual() const { return residual_; }
   double reference_density() const { return rho_ref_; }
+  /// The drag build-up forces() adds (empty: none).
+  const DragBuildup& drag() const { return drag_; }
 
  private:
   std::string name_;
@@ -69,6 +76,7 @@ class CoefficientModel final : public HydroModel {
   Coefficients residual_;
   Matrix6 M_A_ref_;
   double rho_ref_;
+  DragBuildup drag_;
 };
 
 }  // namespace glidekit::hydro

@@ -31,11 +31,13 @@ class HydroModel {
   /// symmetric positive semi-definite, about the body origin (CB).
   virtual Matrix6 added_mass(double rho_kg_m3) const = 0;
 
-  /// (nu_r, rho, surfaces) => tau: every hydrodynamic force and moment on the body about the
-  /// body origin, EXCEPT the added-mass inertia (M_A nu_r_dot) and the added-mass
-  /// Coriolis-centripetal term C_A(nu_r) nu_r, which the caller forms from added_mass()
-  /// (Fossen 2021, eq. 6.43). Includes damping, lift, fin forces. Allocation-free, noexcept.
-  virtual Vector6 forces(const Vector6& nu_r, double rho_kg_m3,
+  /// (nu_r, rho, nu, surfaces) => tau: every hydrodynamic force and moment on the body about
+  /// the body origin, at the water's density rho and kinematic viscosity nu (m^2/s, for
+  /// Reynolds-dependent drag: ocean/viscosity.hpp), EXCEPT the added-mass inertia (M_A nu_r_dot)
+  /// and the added-mass Coriolis-centripetal term C_A(nu_r) nu_r, which the caller forms from
+  /// added_mass() (Fossen 2021, eq. 6.43). Includes damping, lift, fin forces. Allocation-free,
+  /// noexcept.
+  virtual Vector6 forces(const Vector6& nu_r, double rho_kg_m3, double nu_m2_s,
                          const Surfaces& surfaces) const noexcept = 0;
 
   /// Named coefficients for reporting (`glidekit hydro`), SI units, at density rho.

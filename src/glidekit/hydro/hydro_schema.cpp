@@ -63,12 +63,19 @@ std::shared_ptr<const HydroModel> read_prestero(cfg::Reader& r, const vehicle::V
                                                 double rho_ref) {
   // Prestero 2001, ch. 4 estimates from the geometry, then the user's overrides.
   Coefficients c = estimate_prestero(v, rho_ref);
+  // The axial drag is the build-up (drag_buildup.hpp) at the local speed and viscosity, not
+  // Prestero's constant X_uu; a given X_uu replaces its hull and profile parts.
+  DragOptions drag;
+  drag.hull_and_profile = !r.has("X_uu");
+  c.X_uu = 0.0;
   for (const auto& f : kCoefficientFields) {
     const cfg::Num num = is_added_mass_diagonal(f.name) ? nonpositive() : cfg::any();
     if (const auto value = r.optional_number(f.name, num)) c.*f.member = *value;
   }
   check_added_mass(r, c);
-  return std::make_shared<CoefficientModel>("prestero", c, rho_ref);
+  drag.span_efficiency =
+      r.number_or("span_efficiency", drag.span_efficiency, cfg::range_open_low(0.0, 1.0));
+  return std::make_shared<CoefficientModel>("prestero", c, rho_ref, DragBuildup(v, drag));
 }
 
 std::shared_ptr<const HydroModel> read_coefficients(cfg::Reader& r, double rho_ref) {

@@ -5,7 +5,11 @@
 // prestero      coefficients estimated from the vehicle's geometry (hydro/prestero.hpp) at
 //               rho_ref; any coefficient named as in coefficients.hpp (X_uu, Z_uw, M_uw, ...)
 //               given beside `model` replaces the estimate (a Prestero-style total, SI, at
-//               rho_ref).
+//               rho_ref). The axial drag is the drag build-up of hydro/drag_buildup.hpp
+//               (ITTC-1957 friction at the local Reynolds number, Hoerner form factor,
+//               profile and induced drag of the surfaces, the vehicle's `appendages:`), not a
+//               constant X_uu; a given X_uu replaces the build-up's hull and profile parts.
+//               span_efficiency (0..1, default 0.8): e of the induced drag.
 // coefficients  the set given directly, Prestero-style totals (coefficients.hpp), SI units:
 //               required: the added masses X_udot, Y_vdot, Z_wdot, K_pdot, M_qdot, N_rdot
 //               (each <= 0, Prestero's sign); the couplings Y_rdot = N_vdot and

@@ -14,7 +14,7 @@ Matrix6 LiftDragModel::added_mass(double rho_kg_m3) const {
   return Matrix6(d.asDiagonal()) * (rho_kg_m3 / p_.rho_ref_kg_m3);
 }
 
-Vector6 LiftDragModel::forces(const Vector6& nu_r, double rho_kg_m3,
+Vector6 LiftDragModel::forces(const Vector6& nu_r, double rho_kg_m3, double /*nu_m2_s*/,
                               const Surfaces& /*surfaces*/) const noexcept {
   const Vector3 v = nu_r.head<3>();
   const Vector3 omega = nu_r.tail<3>();

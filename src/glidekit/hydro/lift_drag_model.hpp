@@ -53,7 +53,7 @@ class LiftDragModel final : public HydroModel {
 
   std::string_view name() const override { return "lift-drag"; }
   Matrix6 added_mass(double rho_kg_m3) const override;
-  Vector6 forces(const Vector6& nu_r, double rho_kg_m3,
+  Vector6 forces(const Vector6& nu_r, double rho_kg_m3, double /*nu_m2_s*/,
                  const Surfaces& surfaces) const noexcept override;
   std::vector<std::pair<std::string, double>> report(double rho_kg_m3) const override;
 

@@ -9,6 +9,7 @@
 #include "glidekit/analysis/steady_glide.hpp"
 #include "glidekit/core/error.hpp"
 #include "glidekit/dynamics/dynamics.hpp"
+#include "glidekit/ocean/viscosity.hpp"
 
 namespace glidekit::sim {
 
@@ -125,7 +126,9 @@ control::TrimFeedForward steady_trim(const vehicle::Vehicle& v,
   // the engine at either end of its range, in the water in the middle of the yo-yo band.
   const ocean::WaterProperties w = water.at(0.5 * (y.dive_depth_m + y.climb_depth_m));
   const double V_hull = dynamics::hull_volume(v, w.pressure_dbar, w.temperature_c);
-  const analysis::SteadyGlide sg(v, h, w.density_kg_m3);
+  const analysis::SteadyGlide sg(
+      v, h, w.density_kg_m3,
+      ocean::kinematic_viscosity(w.salinity_psu, w.temperature_c, w.density_kg_m3));
   const double centre = 0.5 * (v.moving_mass.x_min_m + v.moving_mass.x_max_m);
   const auto trim = [&](double dv, double theta) {
     const double m0 = v.mass_kg() - w.density_kg_m3 * (V_hull + dv);

@@ -4,6 +4,7 @@
 
 #include "glidekit/analysis/steady_glide.hpp"
 #include "glidekit/io/sim_output.hpp"
+#include "glidekit/ocean/viscosity.hpp"
 
 namespace glidekit::study {
 
@@ -35,8 +36,10 @@ CaseResult simulation_case(const io::RunTree& run, const io::SimOverrides& overr
 CaseResult steady_case(const io::RunTree& run) {
   const io::SimRun s = io::read_sim_run(run);
   const sim::Model& m = s.model;
-  const double rho = m.ocean->water_at(0.0).density_kg_m3;
-  const analysis::SteadyGlide glide(*m.vehicle, m.hydro, rho);
+  const ocean::WaterProperties w0 = m.ocean->water_at(0.0);
+  const double rho = w0.density_kg_m3;
+  const analysis::SteadyGlide glide(
+      *m.vehicle, m.hydro, rho, ocean::kinematic_viscosity(w0.salinity_psu, w0.temperature_c, rho));
   const double m0 = rho * m.control.yoyo.engine_volume_m3;  // heavy by the commanded volume
   const analysis::GlideSolution dive = glide.from_net_mass_and_pitch(m0, -m.control.yoyo.pitch_rad);
   const analysis::GlideSolution best = glide.max_horizontal_speed(m0);

@@ -16,6 +16,7 @@
 #include "glidekit/io/run_file.hpp"
 #include "glidekit/io/sim_config.hpp"
 #include "glidekit/io/sim_output.hpp"
+#include "glidekit/ocean/viscosity.hpp"
 #include "glidekit/study/endurance.hpp"
 #include "glidekit/study/evaluate.hpp"
 #include "glidekit/study/propulsion.hpp"
@@ -119,7 +120,8 @@ PaperResult reproduce_paper(const PaperOptions& o) {
   progress("Fig. 3: steady glides, net buoyancy 1..9 % of the mass");
   const ocean::WaterProperties w0 = sea.water_at(0.0);
   const double rho0 = w0.density_kg_m3;
-  const analysis::SteadyGlide glide(veh, m.hydro, rho0);
+  const analysis::SteadyGlide glide(
+      veh, m.hydro, rho0, ocean::kinematic_viscosity(w0.salinity_psu, w0.temperature_c, rho0));
   nlohmann::json fig03 = nlohmann::json::array();
   std::ostringstream fig03_csv;
   fig03_csv << "buoyancy_pct,net_mass_kg,feasible,best_pitch_deg,best_glide_angle_deg,"

@@ -12,9 +12,12 @@
 #include "glidekit/analysis/steady_glide.hpp"
 #include "glidekit/core/error.hpp"
 #include "glidekit/core/types.hpp"
+#include "glidekit/hydro/coefficient_model.hpp"
+#include "glidekit/hydro/drag_buildup.hpp"
 #include "glidekit/hydro/hydro_schema.hpp"
 #include "glidekit/io/ocean_config.hpp"
 #include "glidekit/ocean/seawater.hpp"
+#include "glidekit/ocean/viscosity.hpp"
 #include "glidekit/vehicle/vehicle_schema.hpp"
 
 namespace glidekit::study {
@@ -65,9 +68,16 @@ json vec(const Vector3& v) {
 
 }  // namespace
 
-json hydro_doc(const io::RunTree& tree, double rho) {
+json hydro_doc(const io::RunTree& tree, double rho, const DragQuery& q) {
   if (!(rho >= 900.0 && rho <= 1100.0))
     throw InputError(fmt::format("--density-kg-m3: Value {} not in range [900 - 1100]", rho));
+  if (!(q.speed_m_s > 0.0 && q.speed_m_s <= 10.0))
+    throw InputError(fmt::format("--speed-m-s: Value {} not in range (0 - 10]", q.speed_m_s));
+  if (!(q.temperature_c >= -2.5 && q.temperature_c <= 40.0))
+    throw InputError(
+        fmt::format("--temperature-c: Value {} not in range [-2.5 - 40]", q.temperature_c));
+  if (!(q.salinity_psu >= 0.0 && q.salinity_psu <= 42.0))
+    throw InputError(fmt::format("--salinity-psu: Value {} not in range [0 - 42]", q.salinity_psu));
   cfg::Reader vr = tree.section("vehicle");
   const vehicle::Vehicle v = vehicle::read_vehicle(vr);
   read_actuator_keys(vr, v);
@@ -112,6 +122,33 @@ json hydro_doc(const io::RunTree& tree, double rho) {
   json c = json::object();
   for (const auto& [name, value] : coefs) c[name] = value;
   doc["coefficients"] = c;
+  // Drag breakdown of a straight run: the same DragBuildup::forces() the dynamics applies.
+  doc["drag_breakdown"] = nullptr;
+  if (const auto* cm = dynamic_cast<const hydro::CoefficientModel*>(model.get());
+      cm && !cm->drag().empty()) {
+    const double nu = ocean::kinematic_viscosity(q.salinity_psu, q.temperature_c, rho);
+    const hydro::DragBreakdown b = hydro::drag_breakdown(cm->drag(), q.speed_m_s, rho, nu);
+    json lines = json::array();
+    for (const auto& l : b.lines)
+      lines.push_back({{"name", l.name},
+                       {"drag_n", l.drag_n},
+                       {"cd_area_m2", l.cd_area_m2},
+                       {"cd_on_frontal_area", l.cd_on_frontal_area},
+                       {"share", l.share}});
+    doc["drag_breakdown"] = {
+        {"speed_m_s", b.speed_m_s},
+        {"temperature_c", q.temperature_c},
+        {"salinity_psu", q.salinity_psu},
+        {"density_kg_m3", rho},
+        {"kinematic_viscosity_m2_s", nu},
+        {"hull_reynolds", b.hull_reynolds},
+        {"frontal_area_m2", b.frontal_area_m2},
+        {"span_efficiency", cm->drag().options().span_efficiency},
+        {"components", lines},
+        {"total_drag_n", b.total_n},
+        {"total_cd_area_m2", b.total_n / (0.5 * rho * q.speed_m_s * q.speed_m_s)},
+        {"cd_on_frontal_area", b.cd_on_frontal_area}};
+  }
   return doc;
 }
 
@@ -198,21 +235,30 @@ json steady_doc(const io::RunTree& tree, bool vehicle_only, const SteadyRequest&
   const vehicle::Vehicle v = vehicle::read_vehicle(vr);
   read_actuator_keys(vr, v);
   double rho = kDefaultDensity;
+  double t_c = kDefaultTemperatureC, sp = kDefaultSalinityPsu;
   std::string rho_source = "default 1025 kg/m3";
-  if (!vehicle_only && tree.root().find("ocean") && !o.density_kg_m3) {
+  std::string nu_source = "default 10 degC, 35 psu";
+  if (!vehicle_only && tree.root().find("ocean")) {
     cfg::Reader orr = tree.section("ocean");
-    rho = io::read_ocean(orr).density(0.0);
-    rho_source = "the run's ocean at the surface";
+    const ocean::WaterProperties w0 = io::read_ocean(orr).water_at(0.0);
+    t_c = w0.temperature_c;
+    sp = w0.salinity_psu;
+    nu_source = "the run's ocean at the surface";
+    if (!o.density_kg_m3) {
+      rho = w0.density_kg_m3;
+      rho_source = "the run's ocean at the surface";
+    }
   }
   if (o.density_kg_m3) {
     rho = *o.density_kg_m3;
     rho_source = "--density-kg-m3";
   }
+  const double nu = ocean::kinematic_viscosity(sp, t_c, rho);
   cfg::Reader hr = vr.section("hydro");
   const auto model = hydro::read_hydro_model(hr, v, rho);
   tree.check_unknown();
 
-  const analysis::SteadyGlide solver(v, model, rho);
+  const analysis::SteadyGlide solver(v, model, rho, nu);
   const double mass = v.mass_kg();
   std::vector<double> m0s;
   for (const double m : o.net_mass_kg) m0s.push_back(m);
@@ -257,6 +303,8 @@ json steady_doc(const io::RunTree& tree, bool vehicle_only, const SteadyRequest&
   doc["mass_kg"] = mass;
   doc["density_kg_m3"] = rho;
   doc["density_source"] = rho_source;
+  doc["kinematic_viscosity_m2_s"] = nu;
+  doc["viscosity_source"] = nu_source;
   doc["shallowest_dive_deg"] = num(dive.glide_angle_rad * kRadToDeg, dive.feasible);
   doc["shallowest_climb_deg"] = num(climb.glide_angle_rad * kRadToDeg, climb.feasible);
   json arr = json::array();

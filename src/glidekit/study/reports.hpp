@@ -19,8 +19,20 @@ namespace glidekit::study {
 io::RunTree vehicle_tree(const io::RunTree* run, const std::string& vehicle,
                          const std::vector<std::string>& sets, const char* command);
 
-/// (vehicle section, rho) => geometry, mass properties and coefficients (`glidekit hydro`).
-nlohmann::json hydro_doc(const io::RunTree& tree, double rho_kg_m3);
+/// The water and speed of `glidekit hydro`'s drag breakdown.
+struct DragQuery {
+  double speed_m_s = 0.5;
+  double temperature_c = 10.0;  // for the viscosity (ocean/viscosity.hpp)
+  double salinity_psu = 35.0;
+};
+/// Water a vehicle-only report assumes for the viscosity when no ocean is given.
+inline constexpr double kDefaultTemperatureC = 10.0;
+inline constexpr double kDefaultSalinityPsu = 35.0;
+
+/// (vehicle section, rho, drag query) => geometry, mass properties, coefficients and the
+/// drag breakdown of a straight run at the query's speed (`glidekit hydro`; `drag_breakdown`
+/// is null for a model without a drag build-up).
+nlohmann::json hydro_doc(const io::RunTree& tree, double rho_kg_m3, const DragQuery& q = {});
 
 struct SteadyRequest {
   std::vector<double> net_mass_kg, net_buoyancy_pct, net_volume_cc;
@@ -32,7 +44,8 @@ struct SteadyRequest {
 /// The request's own consistency (before any run is loaded); InputError when inconsistent.
 void check_steady_request(const SteadyRequest& q);
 /// (vehicle [and ocean] sections, request) => one row per requested steady glide. The density
-/// is the request's, else the run's ocean at the surface (unless `vehicle_only`), else 1025.
+/// is the request's, else the run's ocean at the surface (unless `vehicle_only`), else 1025;
+/// the viscosity that of the run's surface water, else of 10 degC, 35 psu at that density.
 nlohmann::json steady_doc(const io::RunTree& tree, bool vehicle_only, const SteadyRequest& q);
 
 struct OceanRequest {

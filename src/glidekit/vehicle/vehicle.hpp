@@ -138,6 +138,15 @@ struct Thruster {
   Vector3 axis = Vector3::UnitX();  // unit vector, body frame
 };
 
+/// A drag-only appendage (antenna mast, thruster housing, CTD, sensors): drag
+/// D = 1/2 rho (C_D A) u|u| along -x at its position, so an offset one adds a moment
+/// (hydro/drag_buildup.hpp). `cd_area_m2` is C_D times its own reference area.
+struct Appendage {
+  std::string name;
+  double cd_area_m2 = 0;
+  Vector3 r_m = Vector3::Zero();  // body frame
+};
+
 struct Vehicle {
   std::string name;
   HullProfile hull;
@@ -149,6 +158,7 @@ struct Vehicle {
   double displaced_volume_m3 = 0;   // hull + appendages at neutral engine, surface, T_ref
   Vector3 r_b_m = Vector3::Zero();  // centre of buoyancy of that volume (origin: ~0)
   std::vector<LiftingSurface> surfaces;
+  std::vector<Appendage> appendages;
 
   std::vector<MassComponent> components;  // fixed masses (the moving mass excluded)
   double fixed_mass_kg = 0;

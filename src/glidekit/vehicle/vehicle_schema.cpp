@@ -154,6 +154,20 @@ Vehicle read_vehicle(cfg::Reader& r) {
     }
   }
 
+  // --- drag-only appendages (hydro/drag_buildup.hpp): C_D A and where the drag acts.
+  std::vector<cfg::Reader> apps = r.list("appendages");
+  for (cfg::Reader& a : apps) {
+    Appendage ap;
+    ap.name = a.string("name");
+    ap.cd_area_m2 = a.number("cd_area_m2", cfg::positive());
+    ap.r_m = read_position(a, "an appendage", v.origin_station_m, std::nullopt);
+    if (v.origin_station_m - ap.r_m.x() > L + 0.5)
+      a.fail("position_m", fmt::format("the station {:.3f} m lies more than 0.5 m aft of the tail "
+                                       "(hull length {:.4f} m)",
+                                       v.origin_station_m - ap.r_m.x(), L));
+    v.appendages.push_back(std::move(ap));
+  }
+
   // --- fixed masses.
   double m_fixed = 0;
   Vector3 first_moment = Vector3::Zero();
