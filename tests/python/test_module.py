@@ -97,14 +97,15 @@ def test_hydro_matches_the_cli(cli):
 
 
 def test_steady_matches_the_cli(cli):
-    rows = glidekit.steady(vehicle="east-sea-60kg", net_buoyancy_pct=[1, 2, 3],
+    rows = glidekit.steady(vehicle="east-sea-60kg", net_buoyancy_pct=[1, 2, 3, 4],
                            optimize="horizontal-speed")
-    doc = cli.json("steady", "--vehicle", "east-sea-60kg", "--net-buoyancy-pct", "1,2,3",
+    doc = cli.json("steady", "--vehicle", "east-sea-60kg", "--net-buoyancy-pct", "1,2,3,4",
                    "--optimize", "horizontal-speed")
     assert rows == doc["rows"]
-    # 1 and 2 % trim; at 3 % the 15 cm of moving-mass travel no longer reaches the trim.
-    assert len(rows) == 3 and rows[0]["feasible"] and rows[1]["feasible"]
-    assert not rows[2]["feasible"] and "moving mass" in rows[2]["reason"]
+    # 1 to 3 % trim; at 4 % the 15 cm of moving-mass travel no longer reaches the trim (with
+    # the drag build-up the glide is slower, so the limit moved from 3 % to 4 %).
+    assert len(rows) == 4 and all(r["feasible"] for r in rows[:3])
+    assert not rows[3]["feasible"] and "moving mass" in rows[3]["reason"]
     full = glidekit.steady(vehicle="east-sea-60kg", net_mass_kg=0.3, glide_angle_deg=[-20, -30],
                            both=True, full=True)
     assert full == cli.json("steady", "--vehicle", "east-sea-60kg", "--net-mass-kg", "0.3",

@@ -12,7 +12,7 @@ namespace {
 // flight the wings' lift moment stiffens the pitch, so 1 cm of travel is worth only a few
 // degrees; 0.2 mm per degree (the first choice) left east-sea-60kg 4-8 deg off its target in
 // a 190 m glide. Integral time 10 s, 1 deg deadband.
-constexpr double kKpMPerDeg = 1.0e-3;
+constexpr double kKpMPerDeg = 0.8e-3;
 constexpr double kKiMPerDegS = 1.0e-4;
 constexpr double kDeadbandDeg = 1.0;
 constexpr double kCaptureDeg = 5.0;

@@ -31,7 +31,7 @@ struct PitchParams {
   double x_min_m = 0, x_max_m = 0;  // moving-mass travel limits
 };
 
-/// Keys (mission.pitch_control): kp_m_per_deg (0.001), ki_m_per_deg_s (0.0001),
+/// Keys (mission.pitch_control): kp_m_per_deg (0.0008), ki_m_per_deg_s (0.0001),
 /// deadband_deg (1), capture_deg (5), capture_timeout_s (120). Limits from the vehicle's moving
 /// mass.
 PitchParams read_pitch(cfg::Reader& r, double x_min_m, double x_max_m);

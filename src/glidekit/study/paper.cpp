@@ -166,8 +166,8 @@ PaperResult reproduce_paper(const PaperOptions& o) {
   res.data["fig03_steady"] = fig03;
   const std::string fig3_note =
       "Fig. 3 gives curves only; glidekit: the glide of maximum horizontal speed for that net "
-      "mass, steady solver with the Prestero-estimated coefficients (docs/hydrodynamics.md), not "
-      "the paper's VPMM ones";
+      "mass, steady solver with the Prestero-estimated coefficients and the drag build-up "
+      "(docs/hydrodynamics.md), not the paper's VPMM ones";
   if (best1) {
     row("fig03.horizontal_speed_1pct", "Fig. 3: best horizontal speed at 1 % net buoyancy", "m/s",
         std::nullopt, best1->horizontal_speed_m_s, fig3_note);
@@ -197,8 +197,8 @@ PaperResult reproduce_paper(const PaperOptions& o) {
   if (best1)
     row("text.best_pitch", "pitch angle that maximizes horizontal speed (1 % net buoyancy)", "deg",
         35.0, std::abs(best1->pitch_rad) * kRadToDeg,
-        "steady solver, Brent's method on the glide angle; with the built-in models the optimum "
-        "does not depend on the net mass (forces scale with V^2)");
+        "steady solver, Brent's method on the glide angle; the optimum depends only weakly on "
+        "the net mass (the drag build-up's friction falls slowly with the Reynolds number)");
 
   // ---- Fig. 4: the summer density effect over 0-30 m.
   progress("Fig. 4: the water column 0-200 m");
@@ -294,8 +294,9 @@ PaperResult reproduce_paper(const PaperOptions& o) {
     // A failed flight leaves its rows without a glidekit value, and says why.
     const auto val = [ok](double x) { return ok ? finite(x) : std::nullopt; };
     const std::string sim_note =
-        "6-DOF simulation, mean over the cycles after the first; Prestero-estimated drag, not the "
-        "paper's VPMM coefficients (docs/hydrodynamics.md)";
+        "6-DOF simulation, mean over the cycles after the first; drag from the build-up on the "
+        "chosen geometry (C_D ~0.29 on the frontal area), not the paper's VPMM coefficients "
+        "(docs/hydrodynamics.md)";
     const std::size_t first_row = rows.size();
     row("fig14.horizontal_speed", "Fig. 14: horizontal speed at +/-600 cc, 10-200 m (cycle mean)",
         "kn", 1.195, val(e.horizontal_speed_m_s / kKnot),
