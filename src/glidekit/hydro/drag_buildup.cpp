@@ -74,8 +74,9 @@ Vector6 DragBuildup::forces(const Vector6& nu_r, double rho, double nu,
     return tau;
   }
   const double half_rho_uu = 0.5 * rho * u * std::abs(u);
-  // log10 Re = log10 V + log10 L - log10 nu: two log10 per call, whatever the part count.
-  const double lg_v_over_nu = 0.5 * std::log10(V2) - std::log10(nu);
+  // log10 Re = log10(V / nu) + log10 L = 0.5 log10(V^2 / nu^2) + log10 L: one log10 per call,
+  // no sqrt, whatever the part count.
+  const double lg_v_over_nu = 0.5 * std::log10(V2 / (nu * nu));
   for (std::size_t i = 0; i < parts_.size(); ++i) {
     const Part& p = parts_[i];
     double fx = 0;

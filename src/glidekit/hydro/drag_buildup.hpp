@@ -28,7 +28,7 @@
 // point r_s, an appendage's at its position r_a: moment r x (D_x, 0, 0) = (0, z D_x, -y D_x).
 // A mast above the axis (z < 0) moving forward (D_x < 0) gets M = z D_x > 0: nose up.
 //
-// Evaluation cost: one sqrt and two log10 (of V and of nu) per call; no allocation.
+// Evaluation cost: one log10 (of V^2/nu^2) per call, whatever the part count; no allocation.
 #pragma once
 
 #include <cstddef>
