@@ -10,6 +10,7 @@
 
 #include "glidekit/core/error.hpp"
 #include "glidekit/dynamics/dynamics.hpp"
+#include "glidekit/ocean/viscosity.hpp"
 #include "support/allocation_counter.hpp"
 #include "test_models.hpp"
 
@@ -62,6 +63,38 @@ class UniformCurrent : public ocean::CurrentField {
  private:
   Vector3 v_;
 };
+
+/// Reports the density and viscosity it is given as its surge force and sway force.
+class WaterProbe : public AddedMassOnly {
+ public:
+  Vector6 forces(const Vector6&, double rho, double nu,
+                 const hydro::Surfaces&) const noexcept override {
+    Vector6 tau = Vector6::Zero();
+    tau(0) = rho;
+    tau(1) = nu;
+    return tau;
+  }
+};
+
+TEST(Forces, HydroModelGetsTheLocalDensityAndViscosity) {
+  // The drag build-up's Reynolds numbers need the viscosity of the water at the body: the
+  // forces stage passes nu = mu_sw(S, T) / rho (Sharqawy et al. 2010) of d.water.
+  vehicle::Vehicle v = testing::test_vehicle(kRho);
+  WaterProbe probe;
+  Model m;
+  m.vehicle = &v;
+  m.hydro = &probe;
+  m.water = WaterTable::uniform(water());
+  m.finalize();
+  Data d;
+  d.water = water(1027.0);
+  d.water.temperature_c = 2.0;
+  d.water.salinity_psu = 34.1;
+  forces(m, d, Inputs{});
+  EXPECT_EQ(d.tau_hydro(0), 1027.0);
+  EXPECT_DOUBLE_EQ(d.tau_hydro(1), ocean::kinematic_viscosity(34.1, 2.0, 1027.0));
+  EXPECT_GT(d.tau_hydro(1), 1.6e-6);  // cold water: ~1.7e-6 m^2/s
+}
 
 TEST(Kinematics, QuaternionRateMatchesFiniteDifferenceOfExactRotation) {
   Fixture f;
