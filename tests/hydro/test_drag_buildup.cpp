@@ -185,6 +185,39 @@ TEST(DragBuildup, RemusBuildUpAgainstPresterosConstantFriction) {
   EXPECT_GT(x_uu_eq / -1.62, 1.15);  // the difference is real, and explained above
 }
 
+TEST(DragBuildup, InducedDragUsesTheSurfacesOwnNormalVelocity) {
+  // Lift of a horizontal surface sees w_s = w - x_s q (Prestero 2001, sec. 4.6), a vertical one
+  // v_s = v + x_s r; D_i = 1/2 rho S c_La^2 / (pi e AR) u^2 w_s^2 / V^2.
+  const Loaded l = builtin("east-sea-60kg");
+  const DragBuildup& d = drag_of(l);
+  Vector6 nu;
+  nu << 0.6, 0.03, 0.04, 0.0, 0.05, -0.07;
+  std::vector<double> fx(d.parts().size());
+  d.forces(nu, kRho, kNu10, fx.data());
+  const double V2 = nu.head<3>().squaredNorm();
+  int checked = 0;
+  for (std::size_t i = 0; i < d.parts().size(); ++i) {
+    const auto& p = d.parts()[i];
+    if (p.kind != DragBuildup::Kind::induced) continue;
+    const double x = p.r_m.x();
+    const double ws = p.vertical ? nu(1) + x * nu(5) : nu(2) - x * nu(4);
+    const double expected = -0.5 * kRho * p.area_m2 * p.induced_k * 0.36 * ws * ws / V2;
+    EXPECT_NEAR(fx[i], expected, 1e-15) << p.name;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 2);
+  // e = 0.8 (Merckelbach et al. 2019): k_i = c_La^2 / (pi 0.8 AR) for the wings.
+  const vehicle::LiftingSurface& w = l.v.surfaces.front();
+  ASSERT_EQ(w.name, "wings");
+  for (const auto& p : d.parts()) {
+    if (p.name == "wings (induced)") {
+      EXPECT_NEAR(p.induced_k,
+                  w.lift_slope_per_rad * w.lift_slope_per_rad / (kPi * 0.8 * w.aspect_ratio),
+                  1e-12);
+    }
+  }
+}
+
 TEST(DragBuildup, ForcesAreZeroAtRest) {
   const Loaded l = builtin("east-sea-60kg");
   EXPECT_TRUE(drag_of(l).forces(Vector6::Zero(), kRho, kNu10).isZero(0.0));
