@@ -7,9 +7,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "glidekit/dynamics/dynamics.hpp"
 #include "glidekit/io/run_file.hpp"
 #include "glidekit/io/sim_config.hpp"
 #include "glidekit/io/sim_output.hpp"
+#include "glidekit/ocean/viscosity.hpp"
 #include "glidekit/sim/simulator.hpp"
 #include "glidekit/sim/yaw_dynamics.hpp"
 
@@ -91,7 +93,8 @@ TEST(Flight3D, CurrentAcrossTheTrackAddsItsDrift) {
   // (Galilean invariance off the axis; uniform water so that nothing but the current differs).
   for (const std::string& v : kGliders) {
     const std::string still = run_of(v, "{builtin: default}", "{builtin: uniform}");
-    const std::vector<std::string> sets = {"mission.yoyo.cycles=2", "mission.heading_deg=30"};
+    const std::vector<std::string> sets = {"mission.yoyo.cycles=2", "mission.heading_deg=30",
+                                           "mission.yoyo.climb_depth_m=30"};
     const Flight a = fly(still, sets);
     std::vector<std::string> sets_c = sets;
     sets_c.push_back("ocean.current.type=uniform");
@@ -192,20 +195,38 @@ TEST(Flight3D, NoLimitCycleOverEachGlidersSpeedRange) {
   }
 }
 
-TEST(Flight3D, DerivedGainsComeFromTheYawDynamics) {
-  // The Nomoto fit reproduces the linear model's heading-rate response in the design band,
-  // and the gains place the closed-loop poles there (control/heading.hpp).
+TEST(Flight3D, DerivedGainsStabilizeTheWholeLateralModel) {
+  // The gains are placed on a first-order Nomoto fit (control/heading.hpp) and then checked on
+  // the whole linear lateral model (roll and sideslip included) at each phase's steady glide.
   for (const std::string& v : kGliders) {
     const Flight f = fly(run_of(v), {"mission.yoyo.cycles=1"});
-    const control::HeadingParams& h = f.run.model.control.heading;
-    for (const control::Nomoto* n : {&h.dive_yaw, &h.climb_yaw}) {
-      EXPECT_GT(n->K_per_s, 0) << v;  // the rudder turns the glider the way it says
-      EXPECT_GT(n->T_s, 0) << v;
+    const sim::Model& m = f.run.model;
+    const control::HeadingParams& h = m.control.heading;
+    ASSERT_TRUE(h.derive_gains);
+    const ocean::WaterProperties w =
+        m.dyn.water.at(0.5 * (m.control.yoyo.dive_depth_m + m.control.yoyo.climb_depth_m));
+    const double V_hull = dynamics::hull_volume(*m.vehicle, w.pressure_dbar, w.temperature_c);
+    const analysis::SteadyGlide sg(
+        *m.vehicle, m.hydro, w.density_kg_m3,
+        ocean::kinematic_viscosity(w.salinity_psu, w.temperature_c, w.density_kg_m3));
+    for (const int sgn : {-1, 1}) {
+      const auto& gains = sgn < 0 ? h.dive : h.climb;
+      const auto g = sg.from_net_mass_and_pitch(
+          m.vehicle->mass_kg() - w.density_kg_m3 * (V_hull + sgn * m.control.yoyo.engine_volume_m3),
+          sgn * m.control.yoyo.pitch_rad);
+      const auto p =
+          sim::steady_point(g, 0.5 * (m.control.yoyo.dive_depth_m + m.control.yoyo.climb_depth_m));
+      ASSERT_TRUE(p) << v;
+      const sim::LateralModel lm =
+          sim::linearize_lateral(m.dyn, *p, m.control.steering, m.rudder_to_hydro);
+      EXPECT_NE(gains.kp, 0.0) << v;
+      EXPECT_LT(sim::closed_loop_growth_rate(lm, gains), 0.0) << v << " phase " << sgn;
+      // Without the controller's proportional action the heading does not converge.
+      control::HeadingGains open = gains;
+      open.kp = 0;
+      open.ki_per_s = 0;
+      EXPECT_GE(sim::closed_loop_growth_rate(lm, open), -1e-9) << v;
     }
-    EXPECT_GT(h.dive.kp, 0) << v;
-    EXPECT_NEAR(h.dive_yaw.K_per_s * h.dive.kp / h.dive_yaw.T_s,
-                h.bandwidth_rad_s * h.bandwidth_rad_s, 1e-9)
-        << v;
   }
 }
 

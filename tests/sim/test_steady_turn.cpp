@@ -15,6 +15,7 @@
 #include "glidekit/core/error.hpp"
 #include "glidekit/dynamics/dynamics.hpp"
 #include "glidekit/hydro/hydro_schema.hpp"
+#include "glidekit/ocean/viscosity.hpp"
 #include "glidekit/sim/steady_turn.hpp"
 #include "glidekit/vehicle/vehicle_schema.hpp"
 
@@ -40,7 +41,8 @@ Builtin load(const std::string& name) {
 }
 
 analysis::GlideSolution glide(const Builtin& b, double pct, double pitch_deg) {
-  const analysis::SteadyGlide sg(b.v, b.h, kRho);
+  const analysis::SteadyGlide sg(
+      b.v, b.h, kRho, ocean::kinematic_viscosity(35.0, b.v.reference_temperature_c, kRho));
   return sg.from_net_mass_and_pitch(0.01 * pct * b.v.mass_kg(), pitch_deg * kDeg);
 }
 

@@ -23,7 +23,7 @@ double stall_weight(double abs_angle_rad, double stall_rad, double width_rad) no
   return s * s * (3.0 - 2.0 * s);
 }
 
-Vector6 LiftDragModel::forces(const Vector6& nu_r, double rho_kg_m3,
+Vector6 LiftDragModel::forces(const Vector6& nu_r, double rho_kg_m3, double /*nu_m2_s*/,
                               const Surfaces& surfaces) const noexcept {
   const Vector3 v = nu_r.head<3>();
   const Vector3 omega = nu_r.tail<3>();

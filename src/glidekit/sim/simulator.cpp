@@ -9,6 +9,7 @@
 #include "glidekit/analysis/steady_glide.hpp"
 #include "glidekit/core/error.hpp"
 #include "glidekit/dynamics/dynamics.hpp"
+#include "glidekit/ocean/viscosity.hpp"
 #include "glidekit/sim/yaw_dynamics.hpp"
 
 namespace glidekit::sim {
@@ -134,7 +135,9 @@ PhaseGlides phase_glides(const vehicle::Vehicle& v,
   g.depth_m = 0.5 * (y.dive_depth_m + y.climb_depth_m);
   const ocean::WaterProperties w = water.at(g.depth_m);
   const double V_hull = dynamics::hull_volume(v, w.pressure_dbar, w.temperature_c);
-  const analysis::SteadyGlide sg(v, h, w.density_kg_m3);
+  const analysis::SteadyGlide sg(
+      v, h, w.density_kg_m3,
+      ocean::kinematic_viscosity(w.salinity_psu, w.temperature_c, w.density_kg_m3));
   const auto glide = [&](double dv, double theta) {
     return sg.from_net_mass_and_pitch(v.mass_kg() - w.density_kg_m3 * (V_hull + dv), theta);
   };
@@ -167,12 +170,20 @@ void derive_heading_gains(const dynamics::Model& dm, const PhaseGlides& g,
                        control::HeadingGains& gains) {
     const std::optional<SteadyPoint> p = steady_point(s, g.depth_m);
     if (!p) return;
-    yaw = fit_nomoto(linearize_lateral(dm, *p, steering, rudder_to_hydro), hp.bandwidth_rad_s);
-    gains = control::place_poles(yaw, hp.bandwidth_rad_s, hp.damping_ratio);
-    // For a craft stable in yaw (T > 0) the derivative never undoes its own damping (a
-    // negative Kd K would, where the design asks for less damping than it has). An unstable
-    // one (T < 0) needs K Kd < -1 to be stabilized, and keeps the placed value.
-    if (yaw.T_s > 0 && gains.kd_s * yaw.K_per_s < 0) gains.kd_s = 0;
+    const LateralModel lm = linearize_lateral(dm, *p, steering, rudder_to_hydro);
+    // The first-order Nomoto model leaves out the roll and sideslip modes: check the gains on
+    // the whole lateral model, and lower the design frequency (by 0.7 at a time) until the
+    // loop is stable with a margin (every mode decays at least 5 % as fast as w_n).
+    double w = hp.bandwidth_rad_s;
+    for (int k = 0; k < 10; ++k, w *= 0.7) {
+      yaw = fit_nomoto(lm, w);
+      gains = control::place_poles(yaw, w, hp.damping_ratio);
+      // For a craft stable in yaw (T > 0) the derivative never undoes its own damping (a
+      // negative Kd K would, where the design asks for less damping than it has). An
+      // unstable one (T < 0) needs K Kd < -1 to be stabilized, and keeps the placed value.
+      if (yaw.T_s > 0 && gains.kd_s * yaw.K_per_s < 0) gains.kd_s = 0;
+      if (closed_loop_growth_rate(lm, gains) < -0.05 * w) break;
+    }
   };
   one(g.dive, hp.dive_yaw, hp.dive);
   one(g.climb, hp.climb_yaw, hp.climb);
@@ -392,10 +403,11 @@ bool tick(const Model& m, Data& d) {
                            "deg)",
                            e1[0] * kRadToDeg, t1, m.settings.max_abs_roll_rad * kRadToDeg),
                true);
-  // Angle of attack, once the glider moves (at rest the flow angle means nothing): beyond the
-  // limit the flight model's lift and drag are outside what it describes.
+  // Angle of attack, once the glider flies (from its first inflection on, and above a speed:
+  // the launch from rest may slide tail first, and at rest the flow angle means nothing):
+  // beyond the limit the glider flies tail first, outside what the flight model describes.
   const double aoa = std::atan2(d.dyn.nu_r[2], d.dyn.nu_r[0]);
-  if (speed > m.settings.min_speed_for_aoa_m_s &&
+  if (d.ctl.yoyo.inflections > 0 && speed > m.settings.min_speed_for_aoa_m_s &&
       std::abs(aoa) > m.settings.max_abs_angle_of_attack_rad)
     return end(
         d,

@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <complex>
+#include <limits>
 
 #include "glidekit/dynamics/dynamics.hpp"
 
@@ -94,6 +95,19 @@ double fastest_mode_rate(const dynamics::Model& dm, const SteadyPoint& s) {
   }
   if (!J.allFinite()) return 0.0;
   return J.eigenvalues().cwiseAbs().maxCoeff();
+}
+
+double closed_loop_growth_rate(const LateralModel& lm, const control::HeadingGains& g) {
+  // x' = A x + b delta, psi' = c x, I' = e = -psi (commanded heading 0),
+  // delta = Kp e + Ki I - Kd c x.
+  Eigen::Matrix<double, 6, 6> Acl = Eigen::Matrix<double, 6, 6>::Zero();
+  Acl.topLeftCorner<4, 4>() = lm.A - g.kd_s * lm.b * lm.c;
+  Acl.block<4, 1>(0, 4) = -g.kp * lm.b;
+  Acl.block<4, 1>(0, 5) = g.ki_per_s * lm.b;
+  Acl.block<1, 4>(4, 0) = lm.c;
+  Acl(5, 4) = -1.0;
+  if (!Acl.allFinite()) return std::numeric_limits<double>::infinity();
+  return Acl.eigenvalues().real().maxCoeff();
 }
 
 control::Nomoto fit_nomoto(const LateralModel& lm, double omega_n) {

@@ -48,6 +48,11 @@ LateralModel linearize_lateral(const dynamics::Model& dm, const SteadyPoint& s,
 /// the imaginary axis; Hairer & Wanner 1996, "Solving ODEs II", sec. IV.2).
 double fastest_mode_rate(const dynamics::Model& dm, const SteadyPoint& s);
 
+/// The largest real part over the closed-loop eigenvalues of the lateral model under the
+/// heading PID (states v, p, r, phi, psi and the integral of the error; delta = Kp e + Ki int e
+/// - Kd psi_dot), 1/s: negative when the loop is stable.
+double closed_loop_growth_rate(const LateralModel& lm, const control::HeadingGains& g);
+
 /// The Nomoto (K, T) that fits the model's psi_dot / delta response over [w/4, 4 w].
 control::Nomoto fit_nomoto(const LateralModel& lm, double omega_n_rad_s);
 
