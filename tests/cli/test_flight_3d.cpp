@@ -20,7 +20,14 @@ namespace {
 
 // Every built-in vehicle that glides (remus100 is Prestero's AUV: no buoyancy engine and no
 // moving mass, so it has no yo-yo to fly; its coefficients are tested in tests/hydro).
-const std::vector<std::string> kGliders = {"east-sea-60kg", "slocum-like"};
+// slocum-g2 is ballasted for the Baltic record it was calibrated on; its file gives the
+// re-ballast for ocean water, which the East Sea runs here use.
+const std::vector<std::string> kGliders = {"east-sea-60kg", "slocum-like", "slocum-g2"};
+
+std::vector<std::string> with_vehicle_sets(const std::string& v, std::vector<std::string> sets) {
+  if (v == "slocum-g2") sets.push_back("vehicle.hull.displaced_volume_m3=0.06830");
+  return sets;
+}
 
 /// A built-in vehicle in the default run's ocean, mission and settings, plus `extra` YAML.
 std::string run_of(const std::string& vehicle, const std::string& mission = "{builtin: default}",
@@ -45,7 +52,11 @@ struct Flight {
 };
 
 Flight fly(const std::string& text, const std::vector<std::string>& sets) {
-  Flight f{io::read_sim_run(io::load_run_text(text, "<test>", sets)), {}, {}};
+  std::vector<std::string> all = sets;
+  const auto b = text.find("builtin: "), e = text.find('}');
+  if (b != std::string::npos && e != std::string::npos && b < e)
+    all = with_vehicle_sets(text.substr(b + 9, e - b - 9), sets);
+  Flight f{io::read_sim_run(io::load_run_text(text, "<test>", all)), {}, {}};
   sim::run(f.run.model, f.data);
   f.summary = sim::summarize(f.run.model, f.data);
   return f;
@@ -103,7 +114,7 @@ TEST(Flight3D, CurrentAcrossTheTrackAddsItsDrift) {
     const Flight b = fly(still, sets_c);
     ASSERT_FALSE(a.data.failed) << a.data.end_reason;
     ASSERT_FALSE(b.data.failed) << b.data.end_reason;
-    ASSERT_EQ(a.rows(), b.rows());
+    ASSERT_EQ(a.rows(), b.rows()) << v;
     const std::size_t ct = a.col("time_s"), cn = a.col("north_m"), ce = a.col("east_m");
     const double vn = 0.2 * std::cos(120 * kDegToRad), ve = 0.2 * std::sin(120 * kDegToRad);
     double worst = 0;

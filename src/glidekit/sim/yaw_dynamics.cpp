@@ -1,6 +1,7 @@
 #include "glidekit/sim/yaw_dynamics.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <limits>
@@ -23,8 +24,12 @@ std::optional<SteadyPoint> steady_point(const analysis::GlideSolution& g, double
   return s;
 }
 
-LateralModel linearize_lateral(const dynamics::Model& dm, const SteadyPoint& s,
+LateralModel linearize_lateral(const dynamics::Model& dm_in, const SteadyPoint& s,
                                vehicle::Steering steering, double rudder_to_hydro) {
+  // In still water: the steady point's velocity is through the water, and a uniform current
+  // changes nothing relative to it (Fossen 2021, Property 10.1).
+  dynamics::Model dm = dm_in;
+  dm.current = nullptr;
   dynamics::Data d;
   const auto lateral_rates = [&](const dynamics::StateVector& x, const dynamics::Inputs& u) {
     dynamics::StateVector xd;
@@ -63,7 +68,9 @@ LateralModel linearize_lateral(const dynamics::Model& dm, const SteadyPoint& s,
   return lm;
 }
 
-double fastest_mode_rate(const dynamics::Model& dm, const SteadyPoint& s) {
+double fastest_mode_rate(const dynamics::Model& dm_in, const SteadyPoint& s) {
+  dynamics::Model dm = dm_in;  // in still water, as linearize_lateral
+  dm.current = nullptr;
   dynamics::Data d;
   const Vector3 e0 = dynamics::euler_from_quaternion(dynamics::attitude(s.x));
   // (nu, phi, theta) => (nu_dot, phi_dot, theta_dot); phi_dot, theta_dot from the Euler-angle
@@ -108,6 +115,38 @@ double closed_loop_growth_rate(const LateralModel& lm, const control::HeadingGai
   Acl(5, 4) = -1.0;
   if (!Acl.allFinite()) return std::numeric_limits<double>::infinity();
   return Acl.eigenvalues().real().maxCoeff();
+}
+
+bool heading_step_settles(const LateralModel& lm, const control::HeadingParams& p,
+                          const control::HeadingGains& g, double rate_rad_s, double period_s) {
+  control::HeadingParams hp = p;
+  hp.heading_rad = 0;
+  hp.dive = g;
+  hp.deadband_rad = 0;
+  control::HeadingState hs;
+  Eigen::Vector4d x = Eigen::Vector4d::Zero();
+  double psi = 30 * kDegToRad, delta = 0, worst_late = 0;
+  const int sub = std::max(1, static_cast<int>(std::ceil(period_s / 0.05)));
+  const double h = period_s / sub;
+  const auto f = [&](const Eigen::Vector4d& z, double d) {
+    return Eigen::Vector4d(lm.A * z + lm.b * d);
+  };
+  for (double t = 0; t < 1800.0; t += period_s) {
+    const double psi_dot = lm.c * x;
+    const double cmd = control::update(hp, hs, psi, psi_dot, actuators::Phase::dive, t);
+    for (int i = 0; i < sub; ++i) {
+      // Rate-limited actuator, then RK4 on the lateral states with the deflection held.
+      delta += std::clamp(cmd - delta, -rate_rad_s * h, rate_rad_s * h);
+      const Eigen::Vector4d k1 = f(x, delta), k2 = f(x + 0.5 * h * k1, delta),
+                            k3 = f(x + 0.5 * h * k2, delta), k4 = f(x + h * k3, delta);
+      const double r1 = lm.c * x;
+      x += h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
+      psi += 0.5 * h * (r1 + lm.c * x);
+      if (!x.allFinite() || std::abs(psi) > 10.0) return false;
+    }
+    if (t >= 1200.0) worst_late = std::max(worst_late, std::abs(psi));
+  }
+  return worst_late < 1.0 * kDegToRad;
 }
 
 control::Nomoto fit_nomoto(const LateralModel& lm, double omega_n) {

@@ -37,7 +37,8 @@ struct LateralModel {
   Eigen::RowVector4d c = Eigen::RowVector4d::Zero();  // psi_dot
 };
 
-/// Linearize the lateral dynamics at `s` for the steering input (rudder: actuator sign,
+/// Linearize the lateral dynamics at `s` (in still water: `s` is the glide through the water)
+/// for the steering input (rudder: actuator sign,
 /// positive to starboard, `rudder_to_hydro` maps it onto the hydro sign; roll: the battery).
 LateralModel linearize_lateral(const dynamics::Model& dm, const SteadyPoint& s,
                                vehicle::Steering steering, double rudder_to_hydro);
@@ -52,6 +53,14 @@ double fastest_mode_rate(const dynamics::Model& dm, const SteadyPoint& s);
 /// heading PID (states v, p, r, phi, psi and the integral of the error; delta = Kp e + Ki int e
 /// - Kd psi_dot), 1/s: negative when the loop is stable.
 double closed_loop_growth_rate(const LateralModel& lm, const control::HeadingGains& g);
+
+/// Whether the heading loop, flown on the linear lateral model with the controller as the
+/// simulator runs it (control::update at `period_s`, zero-order hold, the steering actuator
+/// rate-limited to `rate_rad_s` and clamped to `max_cmd_rad`), brings a 30 deg heading error
+/// within 1 deg and keeps it there over the last 600 s of 1800 s: the saturation and the rate
+/// limit the linear check ignores are where a limit cycle starts.
+bool heading_step_settles(const LateralModel& lm, const control::HeadingParams& p,
+                          const control::HeadingGains& g, double rate_rad_s, double period_s);
 
 /// The Nomoto (K, T) that fits the model's psi_dot / delta response over [w/4, 4 w].
 control::Nomoto fit_nomoto(const LateralModel& lm, double omega_n_rad_s);
