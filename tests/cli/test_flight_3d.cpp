@@ -180,6 +180,43 @@ TEST(Flight3D, HeadingHeldAndTurnsOf90And180WithoutLimitCycle) {
   }
 }
 
+TEST(Flight3D, SteeringByBatteryRollHoldsAndTurns) {
+  // Seaglider-style steering (vehicle steering: roll): the battery pack rolls about the hull
+  // axis, the rudder stays put, the heading is held after a 90 deg turn, and the roll motor's
+  // energy is in the moving-mass account.
+  for (const std::string& v : {std::string("east-sea-60kg"), std::string("slocum-g2")}) {
+    const std::vector<std::string> roll = {"vehicle.moving_mass.roll_radius_m=0.02",
+                                           "vehicle.moving_mass.max_roll_deg=30",
+                                           "vehicle.steering=roll", "mission.yoyo.cycles=3"};
+    std::vector<std::string> turn = roll;
+    turn.push_back("simulation.initial_heading_deg=20");
+    turn.push_back("mission.heading_deg=110");
+    const Flight f = fly(run_of(v), turn);
+    ASSERT_FALSE(f.data.failed) << v << ": " << f.data.end_reason;
+    EXPECT_EQ(f.run.model.control.steering, vehicle::Steering::roll);
+    const HeadingStats h = heading_stats(f, 110.0, 600.0);
+    EXPECT_GT(h.samples, 200) << v;
+    EXPECT_LT(h.worst_error_deg, 3.0) << v;
+    EXPECT_LT(h.reversals, 40) << v;
+    const std::size_t cr = f.col("rudder_deg"), cb = f.col("battery_roll_deg");
+    double max_rudder = 0, max_roll = 0;
+    for (std::size_t i = 0; i < f.rows(); ++i) {
+      max_rudder = std::max(max_rudder, std::abs(f.at(i, cr)));
+      max_roll = std::max(max_roll, std::abs(f.at(i, cb)));
+    }
+    EXPECT_EQ(max_rudder, 0.0) << v;
+    EXPECT_GT(max_roll, 1.0) << v;  // the turn rolled the battery
+    EXPECT_LE(max_roll, 30.0 + 1e-9) << v;
+    // The roll motor's energy: the turn costs moving-mass energy that a straight flight
+    // (same run, no turn) does not.
+    std::vector<std::string> straight = roll;
+    straight.push_back("mission.heading_deg=20");
+    const Flight g = fly(run_of(v), straight);
+    const auto mm = static_cast<std::size_t>(actuators::Consumer::moving_mass);
+    EXPECT_GT(f.data.energy.energy_j[mm], g.data.energy.energy_j[mm] + 1.0) << v;
+  }
+}
+
 TEST(Flight3D, NoLimitCycleOverEachGlidersSpeedRange) {
   // The gains follow the vehicle's yaw dynamics at the speed it flies: from a third of the
   // engine's stroke to all of it, and at a shallower pitch, the heading holds.
