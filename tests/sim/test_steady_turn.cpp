@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <tuple>
 
 #include "../vehicle/yaml_tree.hpp"
 #include "glidekit/analysis/steady_glide.hpp"
@@ -161,30 +162,38 @@ Settled integrate(const Builtin& b, const TurnSolution& t, const analysis::Glide
 }
 
 TEST(SteadyTurn, SixDofConvergesToTheSpiral) {
-  const Builtin b = load("east-sea-60kg");
-  for (const auto& [pct, pitch] : {std::pair{1.0, -35.0}, std::pair{-1.0, 35.0}}) {
-    const analysis::GlideSolution g = glide(b, pct, pitch);
-    ASSERT_TRUE(g.feasible) << g.reason;
-    for (const double rudder : {5.0, 10.0, 20.0}) {
-      const TurnSolution t = turn(b, g, rudder);
-      ASSERT_TRUE(t.feasible) << t.reason;
-      const Settled s = integrate(b, t, g, rudder, 1200.0);
-      std::printf(
-          "east-sea-60kg %+.0f %% pitch %+.0f rudder %4.1f: spiral V %.4f psi_dot %.4f deg/s roll "
-          "%.3f beta %.3f R %.3f m | 6-DOF V %.4f psi_dot %.4f roll %.3f beta %.3f track R %.3f "
-          "m\n",
-          pct, pitch, rudder, t.speed_m_s, t.turn_rate_rad_s / kDeg, t.roll_rad / kDeg,
-          t.sideslip_rad / kDeg, *t.turn_radius_m, s.speed, s.turn_rate / kDeg, s.roll / kDeg,
-          s.sideslip / kDeg, s.track_radius);
-      const std::string what = fmt::format("pct {} rudder {}", pct, rudder);
-      expect_rel(s.speed, t.speed_m_s, 0.02, what + " speed");
-      expect_rel(s.turn_rate, t.turn_rate_rad_s, 0.02, what + " turn rate");
-      expect_rel(s.roll, t.roll_rad, 0.02, what + " roll");
-      expect_rel(s.sideslip, t.sideslip_rad, 0.02, what + " sideslip");
-      expect_rel(s.pitch, t.pitch_rad, 0.02, what + " pitch");
-      // The circle the 6-DOF's track draws has the spiral's radius V_h / |psi_dot|.
-      ASSERT_TRUE(t.turn_radius_m.has_value());
-      expect_rel(s.track_radius, *t.turn_radius_m, 0.02, what + " track radius");
+  // A prestero vehicle (east-sea-60kg) and a lift-drag one (slocum-g2, whose rudder and
+  // lateral terms come from the geometry and Mahmoudian et al. 2010).
+  for (const auto& [name, pct0, pitch0] :
+       {std::tuple{"east-sea-60kg", 1.0, -35.0}, std::tuple{"slocum-g2", 0.3, -26.0}}) {
+    const Builtin b = load(name);
+    for (const auto& [pct, pitch] : {std::pair{pct0, pitch0}, std::pair{-pct0, -pitch0}}) {
+      const analysis::GlideSolution g = glide(b, pct, pitch);
+      ASSERT_TRUE(g.feasible) << g.reason;
+      for (const double rudder : {5.0, 10.0, 20.0}) {
+        const TurnSolution t = turn(b, g, rudder);
+        ASSERT_TRUE(t.feasible) << t.reason;
+        const Settled s = integrate(b, t, g, rudder, 1200.0);
+        std::printf(
+            "%s %+.1f %% pitch %+.0f rudder %4.1f: spiral V %.4f psi_dot %.4f deg/s roll "
+            "%.3f beta %.3f R %.3f m | 6-DOF V %.4f psi_dot %.4f roll %.3f beta %.3f track R %.3f "
+            "m\n",
+            name, pct, pitch, rudder, t.speed_m_s, t.turn_rate_rad_s / kDeg, t.roll_rad / kDeg,
+            t.sideslip_rad / kDeg, *t.turn_radius_m, s.speed, s.turn_rate / kDeg, s.roll / kDeg,
+            s.sideslip / kDeg, s.track_radius);
+        const std::string what = fmt::format("{} pct {} rudder {}", name, pct, rudder);
+        expect_rel(s.speed, t.speed_m_s, 0.02, what + " speed");
+        expect_rel(s.turn_rate, t.turn_rate_rad_s, 0.02, what + " turn rate");
+        expect_rel(s.roll, t.roll_rad, 0.02, what + " roll");
+        expect_rel(s.sideslip, t.sideslip_rad, 0.02, what + " sideslip");
+        expect_rel(s.pitch, t.pitch_rad, 0.02, what + " pitch");
+        // The circle the 6-DOF's track draws has the spiral's radius V_h / |psi_dot|.
+        ASSERT_TRUE(t.turn_radius_m.has_value());
+        // (measured from the north-south extent of the last 200 s: only where that is a full
+        // circle; slocum-g2's slow turns take up to 40 minutes a circle)
+        if (std::abs(t.turn_rate_rad_s) * 200.0 >= 2.0 * kPi)
+          expect_rel(s.track_radius, *t.turn_radius_m, 0.02, what + " track radius");
+      }
     }
   }
 }
@@ -235,7 +244,10 @@ TEST(SteadyTurn, RequestsTheVehicleCannotFly) {
   EXPECT_FALSE(t.feasible);
   EXPECT_NE(t.reason.find("no moving mass"), std::string::npos) << t.reason;
   EXPECT_TRUE(std::isnan(t.speed_m_s));
-  // slocum-like (lift-drag model): no rudder force and no lateral coefficients (yet).
+  // slocum-like (the Leonard & Graver laboratory set, lift-drag): its rudder and lateral terms
+  // come from the geometry, and at its laboratory speeds (~1 m/s) the rudder's roll moment
+  // reverses the turn at low frequency (sim/yaw_dynamics: a negative Nomoto K in the climb);
+  // the solver finds no steady spiral from the glide and says so (an open item).
   const Builtin s = load("slocum-like");
   const analysis::GlideSolution gs = glide(s, 0.5, -25.0);
   ASSERT_TRUE(gs.feasible) << gs.reason;
