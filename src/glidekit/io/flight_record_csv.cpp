@@ -80,17 +80,12 @@ calibration::FlightRecord parse_flight_record_csv(std::string_view text,
   r.source = source;
   std::vector<std::string_view> header;
   int header_line = 0;
-  std::size_t pos = 0;
   int line_no = 0;
   std::vector<double> depth, temp, sal;
-  while (pos <= text.size()) {
-    const std::size_t nl = text.find('\n', pos);
-    const std::string_view raw =
-        text.substr(pos, nl == std::string_view::npos ? std::string_view::npos : nl - pos);
-    pos = nl == std::string_view::npos ? text.size() + 1 : nl + 1;
-    ++line_no;
-    const std::string_view line = trim(raw);
-    if (line.empty() || line.front() == '#') continue;
+  DataLines lines(text);
+  while (lines.next()) {
+    const std::string_view line = lines.line();
+    line_no = lines.number();
     const auto fields = split(line);
     if (header.empty()) {
       header = fields;

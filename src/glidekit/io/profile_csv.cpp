@@ -32,16 +32,11 @@ ocean::ProfileLevels parse_profile_csv(std::string_view text, const std::string&
   std::vector<std::string_view> header;
   int header_line = 0;
   int col_z = -1, col_t = -1, col_s = -1, col_rho = -1;
-  std::size_t pos = 0;
   int line_no = 0;
-  while (pos <= text.size()) {
-    const std::size_t nl = text.find('\n', pos);
-    const std::string_view raw =
-        text.substr(pos, nl == std::string_view::npos ? std::string_view::npos : nl - pos);
-    pos = nl == std::string_view::npos ? text.size() + 1 : nl + 1;
-    ++line_no;
-    const std::string_view line = trim(raw);
-    if (line.empty() || line.front() == '#') continue;
+  DataLines lines(text);
+  while (lines.next()) {
+    const std::string_view line = lines.line();
+    line_no = lines.number();
     const auto fields = split(line, ',');
     if (header.empty()) {
       header = fields;

@@ -29,4 +29,31 @@ inline std::optional<double> to_double(std::string_view s) {
   return v;
 }
 
+/// The data lines of a text, one at a time: each trimmed, with its 1-based line number,
+/// blank lines and '#' comments skipped. No allocation.
+///   DataLines d(text); while (d.next()) use(d.line(), d.number());
+class DataLines {
+ public:
+  explicit DataLines(std::string_view text) : text_(text) {}
+  bool next() {
+    while (pos_ <= text_.size()) {
+      const std::size_t nl = text_.find('\n', pos_);
+      const std::string_view raw =
+          text_.substr(pos_, nl == std::string_view::npos ? std::string_view::npos : nl - pos_);
+      pos_ = nl == std::string_view::npos ? text_.size() + 1 : nl + 1;
+      ++number_;
+      line_ = trim(raw);
+      if (!line_.empty() && line_.front() != '#') return true;
+    }
+    return false;
+  }
+  std::string_view line() const { return line_; }
+  int number() const { return number_; }
+
+ private:
+  std::string_view text_, line_;
+  std::size_t pos_ = 0;
+  int number_ = 0;
+};
+
 }  // namespace glidekit::io

@@ -13,6 +13,7 @@
 #include "glidekit/core/error.hpp"
 #include "glidekit/hydro/hydro_schema.hpp"
 #include "glidekit/hydro/lift_drag_model.hpp"
+#include "glidekit/study/reports.hpp"
 #include "glidekit/vehicle/vehicle_schema.hpp"
 
 namespace glidekit::study {
@@ -68,12 +69,7 @@ CalibrateOutput calibrate(const io::RunTree& tree, const calibration::FlightReco
 
   cfg::Reader vr = tree.section("vehicle");
   const vehicle::Vehicle v = vehicle::read_vehicle(vr);
-  if (auto be = vr.optional_section("buoyancy_engine"))
-    actuators::read_buoyancy_engine(*be, v.buoyancy_engine.range_m3);
-  if (auto th = vr.optional_section("thruster")) actuators::read_thruster(*th);
-  if (auto mm = vr.optional_section("moving_mass"))
-    actuators::read_moving_mass(*mm, v.moving_mass.x_min_m, v.moving_mass.x_max_m,
-                                v.moving_mass.max_roll_rad);
+  read_actuator_keys(vr, v);
   cfg::Reader hr = vr.section("hydro");
   const auto model = hydro::read_hydro_model(hr, v, 1025.0);
   tree.check_unknown();

@@ -50,8 +50,6 @@ io::RunTree vehicle_tree(const io::RunTree* run, const std::string& vehicle,
   return io::RunTree(std::move(root));
 }
 
-namespace {
-
 /// The actuator keys beside those the vehicle reads, so that the unknown-key check sees the
 /// whole section (as the CLI does).
 void read_actuator_keys(cfg::Reader& vr, const vehicle::Vehicle& v) {
@@ -62,6 +60,8 @@ void read_actuator_keys(cfg::Reader& vr, const vehicle::Vehicle& v) {
     actuators::read_moving_mass(*mm, v.moving_mass.x_min_m, v.moving_mass.x_max_m,
                                 v.moving_mass.max_roll_rad);
 }
+
+namespace {
 
 json vec(const Vector3& v) {
   return json::array({v.x(), v.y(), v.z()});
