@@ -32,7 +32,9 @@ __all__ = [
     "read_json",
     "plot_speed",
     "plot_position",
+    "plot_track",
     "plot_attitude",
+    "unwrap_deg",
     "plot_energy",
     "plot_section",
     "plot_ocean_profile",
@@ -153,17 +155,112 @@ def plot_position(series: Mapping[str, Any], path: str | os.PathLike | None = No
     return _finish(fig, path)
 
 
+def unwrap_deg(angle_deg: Any) -> np.ndarray:
+    """An angle series in degrees made continuous: a step of more than 180 deg between two
+    samples is taken as a wrap through +-180 and removed (np.unwrap, period 360). Non-finite
+    samples stay NaN and do not break the unwrapping of the others."""
+    a = np.array(angle_deg, dtype=float)
+    ok = np.isfinite(a)
+    if np.count_nonzero(ok) > 1:
+        a[ok] = np.unwrap(a[ok], period=360.0)
+    return a
+
+
+def _nonzero(series: Mapping[str, Any], name: str) -> np.ndarray | None:
+    """A column when present and not zero everywhere, else None."""
+    v = _col(series, name, required=False)
+    if v is None or not np.any(np.abs(v[np.isfinite(v)]) > 0.0):
+        return None
+    return v
+
+
 def plot_attitude(series: Mapping[str, Any], path: str | os.PathLike | None = None):
-    """Roll, pitch and yaw against time (deg)."""
+    """Roll, pitch and yaw (unwrapped, so a turn through north or south is not a 360-deg jump)
+    against time (deg); when the series has them (a 6-DOF run), a sideslip panel and the steering
+    command (rudder and/or battery roll, whichever is nonzero) on a twin axis of the roll panel."""
     t, tl = _time_axis(_col(series, "time_s"))
-    fig, axes = plt.subplots(3, 1, figsize=(8, 7), sharex=True)
-    for ax, name in zip(axes, ("roll_deg", "pitch_deg", "yaw_deg")):
-        ax.plot(t, _col(series, name), label=name[:-4])
+    sideslip = _col(series, "sideslip_deg", required=False)
+    names = ["roll_deg", "pitch_deg", "yaw_deg"] + (["sideslip_deg"] if sideslip is not None
+                                                    else [])
+    fig, axes = plt.subplots(len(names), 1, figsize=(8, 2.3 * len(names) + 0.6), sharex=True)
+    for ax, name in zip(axes, names):
+        y = _col(series, name)
+        label = name[:-4]
+        if name == "yaw_deg":
+            y = unwrap_deg(y)
+            label = "yaw (unwrapped)"
+        ax.plot(t, y, label=label)
         ax.set_ylabel(f"{name[:-4]} (deg)")
         ax.set_xlabel(tl)
         ax.grid(True, alpha=0.3)
-        ax.legend(loc="best")
+    steering = [(n, v) for n, v in ((n, _nonzero(series, n))
+                                    for n in ("rudder_deg", "battery_roll_deg")) if v is not None]
+    handles, texts = axes[0].get_legend_handles_labels()
+    if steering:
+        twin = axes[0].twinx()
+        for (n, v), color in zip(steering, ("tab:red", "tab:purple")):
+            twin.plot(t, v, color=color, lw=0.8, ls="--", label=f"{_label(n[:-4])} command")
+        twin.set_ylabel(" / ".join(_label(n[:-4]) for n, _ in steering) + " (deg)")
+        h2, t2 = twin.get_legend_handles_labels()
+        handles, texts = handles + h2, texts + t2
+    axes[0].legend(handles, texts, loc="best", fontsize="small")
+    for ax in axes[1:]:
+        ax.legend(loc="best", fontsize="small")
     axes[0].set_title("Attitude")
+    return _finish(fig, path)
+
+
+def plot_track(series: Mapping[str, Any], path: str | os.PathLike | None = None,
+               arrows: int = 8):
+    """The plan view of the track: east (m) on x, north (m) on y, equal aspect, coloured by
+    depth (m), start and end marked, a north arrow; when the series has a nonzero current
+    (current_east_m_s, current_north_m_s), `arrows` current arrows spaced evenly along the track
+    with a key giving their scale (m/s)."""
+    e = _col(series, "east_m")
+    n = _col(series, "north_m")
+    z = _col(series, "depth_m", required=False)
+    fig, ax = plt.subplots(figsize=(7, 6.5))
+    ax.plot(e, n, color="0.75", lw=0.6, label="track", zorder=1)
+    if z is not None and len(e) > 1:
+        from matplotlib.collections import LineCollection
+
+        pts = np.column_stack([e, n])
+        seg = np.stack([pts[:-1], pts[1:]], axis=1)
+        lc = LineCollection(seg, cmap="viridis_r", linewidths=2.0, zorder=2)
+        lc.set_array(0.5 * (z[:-1] + z[1:]))
+        ax.add_collection(lc)
+        cb = fig.colorbar(lc, ax=ax, shrink=0.8)
+        cb.set_label("depth (m)")
+        cb.ax.invert_yaxis()
+    ax.plot(e[0], n[0], "o", color="tab:green", ms=9, markeredgecolor="k", label="start",
+            zorder=4)
+    ax.plot(e[-1], n[-1], "s", color="tab:red", ms=9, markeredgecolor="k", label="end",
+            zorder=4)
+    cn = _col(series, "current_north_m_s", required=False)
+    ce = _col(series, "current_east_m_s", required=False)
+    if cn is not None and ce is not None and arrows > 0:
+        speed = np.hypot(ce, cn)
+        if np.any(speed[np.isfinite(speed)] > 0.0):
+            dist = np.concatenate([[0.0], np.cumsum(np.hypot(np.diff(n), np.diff(e)))])
+            at = np.searchsorted(dist, np.linspace(0.0, dist[-1], arrows + 2)[1:-1])
+            at = np.clip(at, 0, len(e) - 1)
+            extent = max(float(np.ptp(e)), float(np.ptp(n)), 1.0)
+            ref = float(np.nanmax(speed))
+            # Scale: the strongest current drawn 12 % of the track's extent long.
+            q = ax.quiver(e[at], n[at], ce[at], cn[at], angles="xy", scale_units="xy",
+                          scale=ref / (0.12 * extent), color="tab:blue", width=0.004,
+                          zorder=3)
+            ax.quiverkey(q, 0.12, 0.04, ref, f"current {ref:.2g} m/s", labelpos="E",
+                         coordinates="axes")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel("east (m)")
+    ax.set_ylabel("north (m)")
+    ax.annotate("N", xy=(0.94, 0.96), xytext=(0.94, 0.84), xycoords="axes fraction",
+                ha="center", va="center", fontweight="bold",
+                arrowprops=dict(arrowstyle="-|>", color="k", lw=1.5))
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="upper left", fontsize="small")
+    ax.set_title("Track (plan view, local NED frame)")
     return _finish(fig, path)
 
 
@@ -571,7 +668,8 @@ _CAPTIONS = {
     "fig18_20_propulsion": "Figs. 18-20: speed made good and energy per km against the current",
     "speed": "speed through water and over ground",
     "position": "north, east and depth",
-    "attitude": "roll, pitch and yaw",
+    "track": "plan view of the track (east, north) coloured by depth, with the current",
+    "attitude": "roll (with the steering command), pitch, unwrapped yaw and sideslip",
     "energy": "power and cumulative energy by consumer",
     "section": "depth-distance section coloured by density",
 }
@@ -631,6 +729,7 @@ def plot_run_dir(folder: str | os.PathLike, log=print, depth: int = 2) -> list[P
     if series:
         draw("speed.png", plot_speed, series)
         draw("position.png", plot_position, series)
+        draw("track.png", plot_track, series)
         draw("attitude.png", plot_attitude, series)
         draw("energy.png", plot_energy, series)
         draw("section.png", plot_section, series)

@@ -8,6 +8,7 @@ import subprocess
 import sys
 
 import matplotlib.pyplot as plt
+import matplotlib.quiver
 import numpy as np
 import pytest
 
@@ -106,6 +107,98 @@ def test_simulation_figures(series, tmp_path):
     dist = np.hypot(0.3, 0.05) * series["time_s"][-1] / 1e3
     assert fig.axes[0].lines[0].get_xdata()[-1] == pytest.approx(dist)
     plt.close(fig)
+
+
+def simulate_turn(cli, out, *extra):
+    """One yo-yo started at heading 45 deg and steered to 135 deg (south-east): a 3-D flight."""
+    cli.run("simulate", "--cycles", 1, "--set", "mission.heading_deg=135",
+            "--set", "simulation.initial_heading_deg=45", *extra, "--out", out)
+    return plot.read_csv(out / "time_series.csv")
+
+
+def test_track_figure_of_a_3d_run(cli, tmp_path):
+    """The plan view of a run with a turn: east on x, north on y, equal aspect; current arrows
+    only when there is a current; `glidekit plot` draws it as track.png and captions it."""
+    out = tmp_path / "turn"
+    s = simulate_turn(cli, out)
+    # The flight is 3-D and ends south-east of its start, so north and east differ.
+    assert s["east_m"][-1] > 100 and s["north_m"][-1] < -100
+    assert np.ptp(s["yaw_deg"]) > 80
+    fig = plot.plot_track(s, tmp_path / "track.png")
+    assert_png(tmp_path / "track.png")
+    ax = fig.axes[0]
+    assert (ax.get_xlabel(), ax.get_ylabel()) == ("east (m)", "north (m)")
+    assert ax.get_aspect() == 1.0  # equal: a metre east is as long as a metre north
+    track = ax.lines[0]
+    np.testing.assert_array_equal(track.get_xdata(), s["east_m"])
+    np.testing.assert_array_equal(track.get_ydata(), s["north_m"])
+    assert fig.axes[1].get_ylabel() == "depth (m)"  # the colour bar
+    assert legend_texts(ax) == ["track", "start", "end"]
+    start, end = ax.lines[1], ax.lines[2]
+    assert (start.get_xdata()[0], start.get_ydata()[0]) == (s["east_m"][0], s["north_m"][0])
+    assert (end.get_xdata()[0], end.get_ydata()[0]) == (s["east_m"][-1], s["north_m"][-1])
+    assert not [c for c in ax.collections if isinstance(c, matplotlib.quiver.Quiver)]
+    plt.close(fig)
+
+    # The same flight in a 0.1 m/s current flowing north: arrows pointing north, keyed 0.1 m/s.
+    sc = simulate_turn(cli, tmp_path / "current", "--set", "ocean.current.type=uniform",
+                       "--set", "ocean.current.speed_m_s=0.1",
+                       "--set", "ocean.current.direction_deg=0")
+    fig = plot.plot_track(sc)
+    ax = fig.axes[0]
+    quivers = [c for c in ax.collections if isinstance(c, matplotlib.quiver.Quiver)]
+    assert len(quivers) == 1
+    q = quivers[0]
+    assert len(q.U) == 8
+    np.testing.assert_allclose(q.U, 0.0, atol=1e-9)  # east component
+    np.testing.assert_allclose(q.V, 0.1, rtol=1e-9)  # north component
+    keys = [a for a in ax.artists if isinstance(a, matplotlib.quiver.QuiverKey)]
+    assert [k.text.get_text() for k in keys] == ["current 0.1 m/s"]
+    # The arrows sit on the track (x = east, y = north of the same samples).
+    on_track = {(e, n) for e, n in zip(sc["east_m"], sc["north_m"])}
+    assert all((x, y) in on_track for x, y in q.get_offsets())
+    plt.close(fig)
+
+    (out / "paper.md").write_text("# Run\n")
+    r = cli.run("plot", out)
+    assert_png(out / "track.png")
+    assert f"wrote {out / 'track.png'}" in r.stdout
+    assert ("![plan view of the track (east, north) coloured by depth, with the current]"
+            "(track.png)") in (out / "paper.md").read_text()
+    fig = plot.plot_attitude(s)
+    assert [a.get_ylabel() for a in fig.axes] == [
+        "roll (deg)", "pitch (deg)", "yaw (deg)", "sideslip (deg)", "rudder (deg)"]
+    np.testing.assert_array_equal(fig.axes[3].lines[0].get_ydata(), s["sideslip_deg"])
+    np.testing.assert_array_equal(fig.axes[4].lines[0].get_ydata(), s["rudder_deg"])
+    plt.close(fig)
+
+
+def test_attitude_unwraps_yaw_and_shows_the_steering(series, tmp_path):
+    """A turn through south (yaw 170 -> -170 deg in the file) is drawn as 170 -> 190 deg; the
+    sideslip gets a panel and the nonzero steering command a twin axis of the roll panel."""
+    t = series["time_s"]
+    turn = 150.0 + 60.0 * t / t[-1] + 2.0 * np.sin(2 * np.pi * t / 600.0)  # 150 -> 210 deg
+    s = dict(series)
+    s["yaw_deg"] = (turn + 180.0) % 360.0 - 180.0  # wrapped into [-180, 180)
+    assert np.max(np.abs(np.diff(s["yaw_deg"]))) > 300  # the file's jump through +-180
+    s["yaw_deg"][5] = np.nan  # a gap does not stop the unwrapping
+    s["sideslip_deg"] = 0.3 * np.sin(2 * np.pi * t / 600.0)
+    s["rudder_deg"] = np.zeros_like(t)
+    s["battery_roll_deg"] = 10.0 * np.cos(2 * np.pi * t / 600.0)
+    fig = plot.plot_attitude(s, tmp_path / "attitude.png")
+    assert_png(tmp_path / "attitude.png")
+    assert [a.get_ylabel() for a in fig.axes] == [
+        "roll (deg)", "pitch (deg)", "yaw (deg)", "sideslip (deg)", "battery roll (deg)"]
+    yaw = fig.axes[2].lines[0].get_ydata()
+    ok = np.isfinite(yaw)
+    assert np.count_nonzero(~ok) == 1
+    assert np.max(np.abs(np.diff(yaw[ok]))) < 180
+    np.testing.assert_allclose(yaw[ok], turn[ok], atol=1e-9)
+    assert legend_texts(fig.axes[0]) == ["roll", "battery roll command"]  # zero rudder left out
+    np.testing.assert_array_equal(fig.axes[4].lines[0].get_ydata(), s["battery_roll_deg"])
+    plt.close(fig)
+    np.testing.assert_allclose(plot.unwrap_deg([179.0, -179.0, 179.0, 0.0]),
+                               [179.0, 181.0, 179.0, 0.0])
 
 
 def test_ocean_figure_from_the_module(tmp_path):
@@ -209,8 +302,8 @@ def test_plot_run_dir_from_cli_outputs(cli, tmp_path, series):
     p = subprocess.run([sys.executable, "-m", "glidekit.plot", str(tmp_path)],
                        capture_output=True, text=True, timeout=300)
     assert p.returncode == 0, p.stderr
-    expected = ["speed.png", "position.png", "attitude.png", "energy.png", "section.png",
-                "ocean_profile.png", "steady_buoyancy.png"]
+    expected = ["speed.png", "position.png", "track.png", "attitude.png", "energy.png",
+                "section.png", "ocean_profile.png", "steady_buoyancy.png"]
     for name in expected:
         assert_png(tmp_path / name)
         assert f"wrote {tmp_path / name}" in p.stdout

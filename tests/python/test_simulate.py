@@ -118,7 +118,8 @@ def test_simulation_figures_from_a_real_run(cli_run, tmp_path):
     cli_out, _, _, _ = cli_run
     for f in ("time_series.csv", "summary.json"):
         (tmp_path / f).write_text((cli_out / f).read_text())
-    figures = ["attitude.png", "energy.png", "position.png", "section.png", "speed.png"]
+    figures = ["attitude.png", "energy.png", "position.png", "section.png", "speed.png",
+               "track.png"]
     written = plot.plot_run_dir(tmp_path, log=lambda s: None)
     assert sorted(p.name for p in written) == figures
     for p in written:
