@@ -6,7 +6,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <sstream>
 
+#include "cli_runner.hpp"
 #include "glidekit/dynamics/dynamics.hpp"
 #include "glidekit/io/run_file.hpp"
 #include "glidekit/io/sim_config.hpp"
@@ -308,6 +311,62 @@ TEST(Flight3D, ARunThatLeavesTheEnvelopeReportsNoEnduranceOrRange) {
     if (val.is_number()) {
       EXPECT_TRUE(std::isfinite(val.get<double>())) << k;
     }
+}
+
+TEST(Flight3D, ASweepRowThatDidNotFlyHasNoEnduranceOrRange) {
+  // The same promise through `glidekit sweep`: the infeasible row's endurance and range cells
+  // are empty, the feasible row's are numbers.
+  const auto out = std::filesystem::temp_directory_path() /
+                   ("glidekit-flight3d-sweep-" + std::to_string(::getpid()) + ".csv");
+  const testing::CliResult r = testing::run_glidekit(
+      "sweep --jobs 1 --cycles 1 --vary simulation.max_angle_of_attack_deg=3,90 --out '" +
+      out.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::istringstream csv(testing::slurp(out));
+  std::filesystem::remove(out);
+  std::filesystem::remove(out.string() + ".journal");
+  std::string line;
+  ASSERT_TRUE(std::getline(csv, line));
+  std::vector<std::string> header;
+  for (std::size_t a = 0, b; a <= line.size(); a = b + 1) {
+    b = std::min(line.find(',', a), line.size());
+    header.push_back(line.substr(a, b - a));
+  }
+  const auto index = [&](const char* name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    EXPECT_NE(it, header.end()) << name;
+    return static_cast<std::size_t>(it - header.begin());
+  };
+  const std::size_t cf = index("feasible"), ce = index("endurance_days"), cr = index("range_km");
+  int rows = 0;
+  while (std::getline(csv, line)) {
+    // Cells up to the ones looked at hold no quoted commas (numbers, true/false, the reason is
+    // quoted when it has one: split on the unquoted commas).
+    std::vector<std::string> cells;
+    std::string cell;
+    bool quoted = false;
+    for (const char ch : line) {
+      if (ch == '"')
+        quoted = !quoted;
+      else if (ch == ',' && !quoted) {
+        cells.push_back(cell);
+        cell.clear();
+      } else {
+        cell += ch;
+      }
+    }
+    cells.push_back(cell);
+    ASSERT_GT(cells.size(), std::max({cf, ce, cr}));
+    if (cells[cf] == "false") {
+      EXPECT_EQ(cells[ce], "") << line;
+      EXPECT_EQ(cells[cr], "") << line;
+    } else {
+      EXPECT_GT(std::stod(cells[ce]), 1.0) << line;
+      EXPECT_GT(std::stod(cells[cr]), 10.0) << line;
+    }
+    ++rows;
+  }
+  EXPECT_EQ(rows, 2);
 }
 
 }  // namespace
