@@ -70,13 +70,14 @@ int simulate(const Options& o) {
   const sim::Data& d = outcome.data;
   const sim::Summary& s = outcome.summary;
   std::vector<std::filesystem::path> written;
-  if (r.output.dir) written = io::write_sim_outputs(*r.output.dir, r.output, r.model, d, s);
+  if (r.output.dir)
+    written = io::write_sim_outputs(*r.output.dir, r.output, r.model, d, s, outcome.end);
 
   if (o.run.json) {
-    print_json(io::summary_json(r.model, s));
+    print_json(io::summary_json(r.model, s, outcome.end));
   } else {
     fmt::print("glidekit simulate: {}\n", r.model.name);
-    fmt::print("  end: {}\n", s.end_reason);
+    fmt::print("  end: {}\n", outcome.end.reason);
     fmt::print("  cycles: {} ({:.0f} s simulated)\n", s.cycles, s.duration_s);
     fmt::print("  horizontal speed through water: {:.3f} m/s ({:.3f} kn)\n",
                s.mean_horizontal_speed_m_s, s.mean_horizontal_speed_m_s / kKnot);
@@ -86,7 +87,7 @@ int simulate(const Options& o) {
     for (auto c : actuators::kConsumers)
       fmt::print("    {:<14} {:10.1f} J\n", actuators::consumer_name(c),
                  actuators::at(s.energy_per_cycle_by_consumer_j, c));
-    if (s.failed)
+    if (s.failed())
       fmt::print("  mean power: {:.3f} W; no endurance or range (the run did not fly them)\n",
                  s.mean_power_w);
     else
@@ -94,7 +95,7 @@ int simulate(const Options& o) {
                  s.endurance_days, s.range_km);
     for (const auto& p : written) fmt::print("  wrote {}\n", p.string());
   }
-  if (s.failed) throw RunError(sim::failure_message(s));
+  if (s.failed()) throw RunError(outcome.end.message());
   return 0;
 }
 

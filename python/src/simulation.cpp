@@ -60,8 +60,8 @@ py::tuple simulate(const Run& run, std::optional<std::int64_t> cycles,
   const io::SimRun& r = o.run;
   const sim::Data& d = o.data;
   const sim::Summary& s = o.summary;
-  if (r.output.dir) io::write_sim_outputs(*r.output.dir, r.output, r.model, d, s);
-  if (check && s.failed) throw RunError(sim::failure_message(s));
+  if (r.output.dir) io::write_sim_outputs(*r.output.dir, r.output, r.model, d, s, o.end);
+  if (check && s.failed()) throw RunError(o.end.message());
 
   const std::size_t nc = d.columns.size();
   const std::size_t nr = nc ? d.rows.size() / nc : 0;
@@ -72,7 +72,7 @@ py::tuple simulate(const Run& run, std::optional<std::int64_t> cycles,
     for (std::size_t k = 0; k < nr; ++k) p[k] = d.rows[k * nc + c];
     series[py::str(d.columns[c])] = std::move(a);
   }
-  return py::make_tuple(std::move(series), to_python(io::summary_json(r.model, s)));
+  return py::make_tuple(std::move(series), to_python(io::summary_json(r.model, s, o.end)));
 }
 
 py::object sweep(const std::optional<std::string>& run_file, const std::vector<std::string>& sets,

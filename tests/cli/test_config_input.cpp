@@ -15,6 +15,7 @@
 #include "cli_runner.hpp"
 #include "glidekit/io/sim_config.hpp"
 #include "glidekit/sim/simulator.hpp"
+#include "glidekit/study/end_text.hpp"
 
 namespace glidekit::testing {
 namespace {
@@ -145,18 +146,19 @@ TEST(ConfigInputLibrary, AnIntegrationBlowUpEndsTheRunAtTheEnvelope) {
       io::read_sim_run(io::load_run(std::nullopt, {"vehicle.components[9].mass_kg=3.5"}));
   sim::Data d;
   sim::init(r.model, d);
-  ASSERT_TRUE(d.failed);
-  EXPECT_NE(d.end_reason.find("too heavy to climb"), std::string::npos) << d.end_reason;
-  d.failed = false;
-  d.end_reason.clear();
-  d.end_advice.clear();
+  ASSERT_TRUE(d.failed());
+  EXPECT_EQ(d.end.code, sim::EndCode::too_heavy_to_climb);
+  EXPECT_NE(study::end_text(r.model, d.end).reason.find("too heavy to climb"), std::string::npos);
+  d.end = {};
   while (sim::tick(r.model, d)) {
   }
   sim::finish(r.model, d);
-  EXPECT_TRUE(d.failed) << d.end_reason;
-  EXPECT_FALSE(d.end_reason.empty());
+  const std::string why = study::end_text(r.model, d.end).reason;
+  EXPECT_TRUE(d.failed()) << why;
+  EXPECT_NE(d.end.code, sim::EndCode::too_heavy_to_climb) << why;
+  EXPECT_FALSE(why.empty());
   const sim::Summary s = sim::summarize(r.model, d);
-  EXPECT_TRUE(s.failed);
+  EXPECT_TRUE(s.failed());
   EXPECT_TRUE(std::isfinite(s.range_km)) << s.range_km;
   EXPECT_LT(std::abs(s.range_km), 1e4) << s.range_km;
 }

@@ -74,8 +74,8 @@ std::string gridded(const std::string& outside) {
 
 TEST(GriddedCurrentRun, OutsideErrorEndsTheRunNamingPositionAndExtent) {
   const Flown f = fly(run_yaml(10.0, gridded("error")));
-  EXPECT_TRUE(f.data.failed);
-  const std::string& why = f.data.end_reason;
+  EXPECT_TRUE(f.data.failed());
+  const std::string& why = f.data.end.detail;
   EXPECT_NE(why.find("position 10.0000 N 130.6000 E"), std::string::npos) << why;
   EXPECT_NE(why.find("outside the current grid of"), std::string::npos) << why;
   EXPECT_NE(why.find("latitude out of range"), std::string::npos) << why;
@@ -85,22 +85,22 @@ TEST(GriddedCurrentRun, OutsideErrorEndsTheRunNamingPositionAndExtent) {
 
 TEST(GriddedCurrentRun, OutsideErrorInsideTheGridFliesTheWholeRun) {
   const Flown f = fly(run_yaml(37.5, gridded("error")));
-  EXPECT_FALSE(f.data.failed) << f.data.end_reason;
+  EXPECT_FALSE(f.data.failed()) << f.data.end.detail;
   EXPECT_NEAR(f.data.t_s, 600.0, 1.0);
   // Diving below the grid's deepest level (200 m) leaves it too.
   const Flown deep = fly(run_yaml(37.5, gridded("error"), 250, 1200));
-  EXPECT_TRUE(deep.data.failed);
-  EXPECT_NE(deep.data.end_reason.find("depth out of range"), std::string::npos)
-      << deep.data.end_reason;
-  EXPECT_NE(deep.data.end_reason.find("depth 0.5 to 200 m"), std::string::npos)
-      << deep.data.end_reason;
+  EXPECT_TRUE(deep.data.failed());
+  EXPECT_NE(deep.data.end.detail.find("depth out of range"), std::string::npos)
+      << deep.data.end.detail;
+  EXPECT_NE(deep.data.end.detail.find("depth 0.5 to 200 m"), std::string::npos)
+      << deep.data.end.detail;
 }
 
 TEST(GriddedCurrentRun, OutsideHoldFliesOnTheEdgeValues) {
   const Flown held = fly(run_yaml(10.0, gridded("hold")));
   const Flown still = fly(run_yaml(10.0, "{type: none}"));
-  ASSERT_FALSE(held.data.failed) << held.data.end_reason;
-  ASSERT_FALSE(still.data.failed) << still.data.end_reason;
+  ASSERT_FALSE(held.data.failed()) << held.data.end.detail;
+  ASSERT_FALSE(still.data.failed()) << still.data.end.detail;
   // The drift the current adds, over the run, is a mean of the held east velocity over the
   // depths and times flown: between its extremes over the water column and the run.
   const double drift_east_m_s =

@@ -113,8 +113,8 @@ GalileanGap galilean_gap(const Vector3& vc, double step_s) {
   Data a, b;
   run(still, a);
   run(moving, b);
-  EXPECT_FALSE(a.failed) << a.end_reason;
-  EXPECT_FALSE(b.failed) << b.end_reason;
+  EXPECT_FALSE(a.failed()) << sim::end_code_name(a.end.code);
+  EXPECT_FALSE(b.failed()) << sim::end_code_name(b.end.code);
   EXPECT_EQ(a.rows.size(), b.rows.size());
   GalileanGap g;
   const std::size_t n = a.columns.size(), rows = std::min(a.rows.size(), b.rows.size()) / n;
@@ -160,7 +160,7 @@ TEST(Integrators, Dopri5AgreesWithRk4) {
   Data a, b;
   run(r, a);
   run(p, b);
-  ASSERT_FALSE(b.failed) << b.end_reason;
+  ASSERT_FALSE(b.failed()) << sim::end_code_name(b.end.code);
   const double diff = (dynamics::position(a.x) - dynamics::position(b.x)).norm();
   std::printf("rk4 vs dopri5 after 300 s: %.3g m; steps %ld vs %ld\n", diff, a.steps, b.steps);
   EXPECT_LT(diff, 1e-3);

@@ -24,10 +24,10 @@ TEST(Tick, AllocatesNothingBetweenCycles) {
   // Into the first dive, then 60 s (60 ticks, 240 RK4 steps) of gliding with no inflection.
   while (d.t_s < 30 && tick(m, d)) {
   }
-  ASSERT_FALSE(d.failed) << d.end_reason;
+  ASSERT_FALSE(d.failed()) << sim::end_code_name(d.end.code);
   const std::size_t cycles = d.cycles.size();
   const long before = glidekit::testing::g_allocations.load();
-  for (int i = 0; i < 60; ++i) ASSERT_TRUE(tick(m, d)) << d.end_reason;
+  for (int i = 0; i < 60; ++i) ASSERT_TRUE(tick(m, d)) << sim::end_code_name(d.end.code);
   const long allocations = glidekit::testing::g_allocations.load() - before;
   EXPECT_EQ(d.cycles.size(), cycles);
   EXPECT_EQ(allocations, 0);

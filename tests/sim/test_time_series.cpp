@@ -82,7 +82,7 @@ TEST(TimeSeries, EveryRowCarriesTheWaterItWasIn) {
   // The test water is 10 degC, 35 psu, 1025 kg/m3 at every depth: a temperature column
   // holding the salinity (or the density) fails at the first row.
   const Recorded r = record_run();
-  ASSERT_FALSE(r.d.failed) << r.d.end_reason;
+  ASSERT_FALSE(r.d.failed()) << sim::end_code_name(r.d.end.code);
   ASSERT_GT(r.rows, 100u);
   for (std::size_t i = 0; i < r.rows; ++i) {
     ASSERT_NEAR(r.at(i, "temperature_c"), 10.0, 1e-9) << "row " << i;
@@ -95,7 +95,7 @@ TEST(TimeSeries, EveryRowCarriesTheWaterItWasIn) {
 
 TEST(TimeSeries, ColumnsAgreeWithTheStateAndWithEachOther) {
   const Recorded r = record_run();
-  ASSERT_FALSE(r.d.failed) << r.d.end_reason;
+  ASSERT_FALSE(r.d.failed()) << sim::end_code_name(r.d.end.code);
   const Data& d = r.d;
   const std::size_t last = r.rows - 1;
   // The final row is the final state (sim::finish).

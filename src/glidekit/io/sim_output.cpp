@@ -103,7 +103,7 @@ std::string column_units(const std::string& c) {
   return "1";
 }
 
-nlohmann::json summary_json(const sim::Model& m, const sim::Summary& s) {
+nlohmann::json summary_json(const sim::Model& m, const sim::Summary& s, const EndText& end) {
   nlohmann::json j;
   j["run"] = m.name;
   j["cycles"] = s.cycles;
@@ -122,13 +122,14 @@ nlohmann::json summary_json(const sim::Model& m, const sim::Summary& s) {
   j["energy_per_cycle_by_consumer_j"] = by;
   j["mean_power_w"] = s.mean_power_w;
   // A run that left its envelope reports no endurance or range: it did not fly them.
-  j["endurance_days"] = s.failed ? nlohmann::json() : nlohmann::json(s.endurance_days);
-  j["range_km"] = s.failed ? nlohmann::json() : nlohmann::json(s.range_km);
+  j["endurance_days"] = s.failed() ? nlohmann::json() : nlohmann::json(s.endurance_days);
+  j["range_km"] = s.failed() ? nlohmann::json() : nlohmann::json(s.range_km);
   j["total_energy_j"] = s.total_energy_j;
   j["battery_remaining_j"] = s.battery_remaining_j;
-  j["end_reason"] = s.end_reason;
-  j["end_advice"] = s.end_advice;
-  j["failed"] = s.failed;
+  j["end_code"] = sim::end_code_name(s.end.code);
+  j["end_reason"] = end.reason;
+  j["end_advice"] = end.advice;
+  j["failed"] = s.failed();
   // The UTC time of t = 0 when the run is tied to calendar time (a gridded current's time).
   const std::optional<double> start = m.ocean ? m.ocean->start_time_unix_s() : std::nullopt;
   j["start_time_utc"] = start ? nlohmann::json(format_utc_time(*start)) : nlohmann::json();
@@ -292,7 +293,8 @@ void write_trajectory_netcdf(const std::filesystem::path& path, const sim::Model
 
 std::vector<std::filesystem::path> write_sim_outputs(const std::filesystem::path& dir,
                                                      const OutputSettings& o, const sim::Model& m,
-                                                     const sim::Data& d, const sim::Summary& s) {
+                                                     const sim::Data& d, const sim::Summary& s,
+                                                     const EndText& end) {
   // The set is written into a temporary folder and swapped into place as a whole.
   OutputDir set(dir, sim_output_names());
   std::vector<std::filesystem::path> written;
@@ -309,7 +311,7 @@ std::vector<std::filesystem::path> write_sim_outputs(const std::filesystem::path
     written.push_back(dir / "trajectory.nc");
   }
   if (o.summary_json) {
-    write_json_atomic(set.temp_file("summary.json"), summary_json(m, s));
+    write_json_atomic(set.temp_file("summary.json"), summary_json(m, s, end));
     written.push_back(dir / "summary.json");
   }
   set.commit();

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <string>
 #include <vector>
 
 #include "glidekit/io/sim_config.hpp"
@@ -13,8 +14,17 @@
 
 namespace glidekit::io {
 
+/// How the run ended, in words for the user (study::end_text builds it from sim::EndCondition):
+/// the reason, and for some failures what to change in the run (may be empty).
+struct EndText {
+  std::string reason;
+  std::string advice;
+  /// The reason, and on a second line the advice if there is one (a failed run's message).
+  std::string message() const { return advice.empty() ? reason : reason + "\n  " + advice; }
+};
+
 /// The summary as `glidekit simulate --json` prints it.
-nlohmann::json summary_json(const sim::Model& m, const sim::Summary& s);
+nlohmann::json summary_json(const sim::Model& m, const sim::Summary& s, const EndText& end);
 
 /// The CF flag_meanings of the `phase` column, in the order of its flag_values 0, 1, 2
 /// (actuators::Phase): "dive climb surface".
@@ -35,6 +45,7 @@ const std::vector<std::string>& sim_output_names();
 /// cycles.csv, summary.json, trajectory.nc. Returns the paths written.
 std::vector<std::filesystem::path> write_sim_outputs(const std::filesystem::path& dir,
                                                      const OutputSettings& o, const sim::Model& m,
-                                                     const sim::Data& d, const sim::Summary& s);
+                                                     const sim::Data& d, const sim::Summary& s,
+                                                     const EndText& end);
 
 }  // namespace glidekit::io

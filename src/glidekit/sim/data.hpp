@@ -1,5 +1,8 @@
 // sim::Data: the mutable state of one run (MuJoCo's mjData): dynamics state and scratch,
 // actuator and controller states, the energy account, per-cycle records and the time series.
+// Between ticks, `dyn` holds the right-hand side evaluated at (t_s, x) with the actuators'
+// positions at t_s: init() and every tick() leave it so, and the next tick's sensors, the
+// recorder and finish() read it instead of evaluating again at the same state.
 #pragma once
 
 #include <optional>
@@ -10,6 +13,7 @@
 #include "glidekit/control/controller.hpp"
 #include "glidekit/dynamics/data.hpp"
 #include "glidekit/dynamics/state.hpp"
+#include "glidekit/sim/end.hpp"
 #include "glidekit/sim/integrator.hpp"
 
 namespace glidekit::sim {
@@ -55,11 +59,11 @@ struct Data {
   std::vector<double> rows;
   double next_record_s = 0;
 
-  long steps = 0;  // integrator steps taken
-  long ticks = 0;  // controller ticks
-  std::string end_reason;
-  std::string end_advice;  // for some failures: what to change in the run (may be empty)
-  bool failed = false;     // the run left its envelope (end_reason says how)
+  long steps = 0;    // integrator steps taken
+  long ticks = 0;    // controller ticks
+  EndCondition end;  // running until the run ends; then how (sim/end.hpp)
+
+  bool failed() const noexcept { return end.failed(); }
 };
 
 }  // namespace glidekit::sim

@@ -9,9 +9,11 @@
 #pragma once
 
 #include <algorithm>
-// Boost.Odeint copies its (fixed-size Eigen) stage buffers before first use: a false positive.
+// Boost.Odeint copies its (fixed-size Eigen) stage buffers before first use: a false positive
+// (reported as maybe- or as certainly uninitialized, depending on how GCC inlines the copy).
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC diagnostic ignored "-Wuninitialized"
 #include <boost/numeric/odeint.hpp>
 #include <boost/numeric/odeint/external/eigen/eigen_algebra.hpp>
 #include <cmath>

@@ -67,7 +67,10 @@ struct Model {
   /// inflection, or takes water_override), set control.trim (the pitch feed-forward: the
   /// steady-glide trim in that water in the middle of the yo-yo band) and check the pieces
   /// fit. Throws InputError.
-  void finalize();
+  void finalize();  // sim/model.cpp
+
+  /// The controllers' period: one tick (s).
+  double tick_period_s() const noexcept { return 1.0 / control.rate_hz; }
 };
 
 }  // namespace glidekit::sim

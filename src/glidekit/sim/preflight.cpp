@@ -1,7 +1,5 @@
 #include "glidekit/sim/preflight.hpp"
 
-#include <fmt/format.h>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -31,27 +29,20 @@ PreflightResult check_buoyancy_budget(const vehicle::Vehicle& v, const dynamics:
   }
   r.dive_margin_kg = dive;
   r.climb_margin_kg = climb;
-  const double range_g = 1e3 * rho_at_dive * E;
+  EndCondition& e = r.end;
+  e.engine_volume_m3 = E;
+  e.band_top_m = top;
+  e.band_bottom_m = bottom;
   if (!(dive > 0)) {
-    r.failure = fmt::format(
-        "too light to dive: at {:.1f} m, with the engine fully in ({:.0f} cc), vehicle '{}' "
-        "({:.3f} kg) is {:.0f} g buoyant there: it cannot dive through its {:.0f}-{:.0f} m band "
-        "(checked before flying)",
-        dive_z, E * 1e6, v.name, m, -1e3 * dive, top, bottom);
-    r.advice = fmt::format(
-        "the engine's {:.0f} g of buoyancy change at this volume cannot make up the trim: add "
-        "{:.0f} g of ballast (vehicle.components), or a larger buoyancy_fraction or range_m3",
-        range_g, -1e3 * dive);
+    e.code = EndCode::too_light_to_dive;
+    e.depth_m = dive_z;
+    e.value = dive;  // net mass, kg (< 0: buoyant)
+    e.engine_buoyancy_kg = rho_at_dive * E;
   } else if (!(climb > 0)) {
-    r.failure = fmt::format(
-        "too heavy to climb: at {:.1f} m, with the engine fully out ({:.0f} cc), vehicle '{}' "
-        "({:.3f} kg) is {:.0f} g heavy there: it cannot climb through its {:.0f}-{:.0f} m band "
-        "(checked before flying)",
-        climb_z, E * 1e6, v.name, m, -1e3 * climb, top, bottom);
-    r.advice = fmt::format(
-        "the engine's {:.0f} g of buoyancy change at this volume cannot make up the trim: remove "
-        "{:.0f} g of ballast (vehicle.components), or give a larger buoyancy_fraction or range_m3",
-        1e3 * rho_at_climb * E, -1e3 * climb);
+    e.code = EndCode::too_heavy_to_climb;
+    e.depth_m = climb_z;
+    e.value = climb;  // -net mass, kg (< 0: heavy)
+    e.engine_buoyancy_kg = rho_at_climb * E;
   }
   return r;
 }

@@ -11,19 +11,21 @@
 // with a trim kilograms off it the 6-DOF integration is driven far outside any glider's
 // envelope, so the run ends at t = 0 as a failure naming the depth, the shortfall and the
 // engine's range (the buoyancy-budget argument of analysis/buoyancy_budget.hpp, applied to
-// the trim actually given).
+// the trim actually given). The result is a code and numbers (sim/end.hpp); the words for the
+// user are study/end_text.cpp's.
 #pragma once
 
-#include <string>
-
 #include "glidekit/dynamics/water_table.hpp"
+#include "glidekit/sim/end.hpp"
 #include "glidekit/vehicle/vehicle.hpp"
 
 namespace glidekit::sim {
 
 struct PreflightResult {
-  std::string failure;  // empty: the glider can dive and climb over the whole band
-  std::string advice;
+  // running: the glider can dive and climb over the whole band; else too_light_to_dive or
+  // too_heavy_to_climb, with the depth, the shortfall (value, kg), the band and the engine's
+  // buoyancy change filled in.
+  EndCondition end;
   double dive_margin_kg = 0;   // min over the band of m_net(z, -E)  (> 0 needed)
   double climb_margin_kg = 0;  // min over the band of -m_net(z, +E) (> 0 needed)
 };

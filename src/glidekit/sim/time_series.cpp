@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "glidekit/sim/simulator.hpp"
+#include "glidekit/sim/stages.hpp"
 
 namespace glidekit::sim {
 
@@ -143,6 +144,14 @@ void append_time_series_row(const Model& m, Data& d) {
   actuators::power_at(m.actuators, d.act, d.t_s, s.power);
   s.horizontal_speed_m_s = std::hypot(s.v_w.x(), s.v_w.y());
   for (const Column& c : time_series_table()) d.rows.push_back(c.value(s));
+}
+
+void record_if_due(const Model& m, Data& d) {
+  const double interval = m.settings.output_interval_s;
+  if (!m.settings.record || d.t_s + 1e-9 < d.next_record_s) return;
+  append_time_series_row(m, d);
+  d.next_record_s += interval;
+  if (d.next_record_s <= d.t_s) d.next_record_s = d.t_s + interval;
 }
 
 std::vector<std::string> time_series_columns() {

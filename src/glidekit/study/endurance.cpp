@@ -147,11 +147,11 @@ CaseResult endurance_case(const io::RunTree& run, std::int64_t cycles) {
   ov.cycles = cycles;
   const SimOutcome o = simulate(run, ov, false);
   CaseResult r;
-  r.metrics = io::summary_json(o.run.model, o.summary);
+  r.metrics = io::summary_json(o.run.model, o.summary, o.end);
   const nlohmann::json e = to_json(endurance(o.run.model, o.summary));
   for (auto it = e.cbegin(); it != e.cend(); ++it) r.metrics["endurance_" + it.key()] = it.value();
-  r.feasible = !o.summary.failed;
-  if (!r.feasible) r.reason = o.summary.end_reason;
+  r.feasible = !o.summary.failed();
+  if (!r.feasible) r.reason = o.end.reason;
   return r;
 }
 

@@ -5,12 +5,13 @@
 #include "glidekit/analysis/steady_glide.hpp"
 #include "glidekit/io/sim_output.hpp"
 #include "glidekit/ocean/viscosity.hpp"
+#include "glidekit/study/end_text.hpp"
 
 namespace glidekit::study {
 
 SimOutcome simulate(const io::RunTree& run, const io::SimOverrides& overrides,
                     std::optional<bool> record, const Progress& progress) {
-  SimOutcome o{io::read_sim_run(run, overrides), {}, {}};
+  SimOutcome o{io::read_sim_run(run, overrides), {}, {}, {}};
   if (record)
     o.run.model.settings.record = *record;
   else
@@ -21,15 +22,16 @@ SimOutcome simulate(const io::RunTree& run, const io::SimOverrides& overrides,
     if (progress && (o.data.ticks & 1023) == 0) progress(o.data);
   sim::finish(o.run.model, o.data);
   o.summary = sim::summarize(o.run.model, o.data);
+  o.end = end_text(o.run.model, o.summary.end);
   return o;
 }
 
 CaseResult simulation_case(const io::RunTree& run, const io::SimOverrides& overrides) {
   const SimOutcome o = simulate(run, overrides, false);
   CaseResult r;
-  r.metrics = io::summary_json(o.run.model, o.summary);
-  r.feasible = !o.summary.failed;
-  if (!r.feasible) r.reason = o.summary.end_reason;
+  r.metrics = io::summary_json(o.run.model, o.summary, o.end);
+  r.feasible = !o.summary.failed();
+  if (!r.feasible) r.reason = o.end.reason;
   return r;
 }
 

@@ -9,6 +9,7 @@
 
 #include "glidekit/io/run_file.hpp"
 #include "glidekit/io/sim_config.hpp"
+#include "glidekit/io/sim_output.hpp"
 #include "glidekit/sim/simulator.hpp"
 #include "glidekit/study/sweep.hpp"
 
@@ -18,6 +19,7 @@ struct SimOutcome {
   io::SimRun run;
   sim::Data data;
   sim::Summary summary;
+  io::EndText end;  // study::end_text(run.model, summary.end)
 };
 
 /// Called every ~1000 controller ticks with the data so far (progress display).

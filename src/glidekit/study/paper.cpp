@@ -288,11 +288,12 @@ Figure figs14_16_cycle(const PaperContext& c) {
   if (o.out_dir) {
     io::OutputSettings os;
     for (const auto& p :
-         io::write_sim_outputs(*o.out_dir / "cycle", os, fl.run.model, fl.data, fl.summary))
+         io::write_sim_outputs(*o.out_dir / "cycle", os, fl.run.model, fl.data, fl.summary, fl.end))
       f.written.push_back(p);
   }
-  f.data = {{"summary", io::summary_json(fl.run.model, fl.summary)}, {"endurance", to_json(e)}};
-  const bool ok = !fl.summary.failed && t.has_value();
+  f.data = {{"summary", io::summary_json(fl.run.model, fl.summary, fl.end)},
+            {"endurance", to_json(e)}};
+  const bool ok = !fl.summary.failed() && t.has_value();
   const CycleTrack track = t.value_or(CycleTrack{});
   if (ok)
     f.data["track"] = {{"speed_made_good_m_s", track.speed_made_good_m_s},
@@ -301,7 +302,7 @@ Figure figs14_16_cycle(const PaperContext& c) {
                        {"dive_pitch_deg", track.dive_pitch_deg},
                        {"climb_pitch_deg", track.climb_pitch_deg}};
   else
-    c.progress("the flight failed: " + fl.summary.end_reason);
+    c.progress("the flight failed: " + fl.end.reason);
   // A failed flight leaves its rows without a glidekit value, and says why.
   const auto val = [ok](double x) { return ok ? finite(x) : std::nullopt; };
   const std::string sim_note =
@@ -343,7 +344,7 @@ Figure figs14_16_cycle(const PaperContext& c) {
         "not given by the paper");
   if (!ok)
     for (PaperRow& r : f.rows)
-      r.note = "glidekit's flight failed (" + fl.summary.end_reason + "); " + r.note;
+      r.note = "glidekit's flight failed (" + fl.end.reason + "); " + r.note;
   return f;
 }
 

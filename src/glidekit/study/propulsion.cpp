@@ -64,18 +64,18 @@ PropulsionPoint propulsion_point(const io::RunTree& run, std::int64_t cycles,
     io::OutputSettings out;
     out.netcdf = false;
     io::write_sim_outputs(*series_dir / series_name(current_speed_m_s, thruster_v), out,
-                          o.run.model, o.data, o.summary);
+                          o.run.model, o.data, o.summary, o.end);
   }
   p.endurance = endurance(o.run.model, o.summary);
-  p.feasible = !o.summary.failed;
+  p.feasible = !o.summary.failed();
   if (!p.feasible) {
-    p.reason = o.summary.end_reason;
+    p.reason = o.end.reason;
     return p;
   }
   const std::optional<CycleTrack> t = cycle_track(o.run.model, o.data);
   if (!t) {
     p.feasible = false;
-    p.reason = fmt::format("no completed cycle ({})", o.summary.end_reason);
+    p.reason = fmt::format("no completed cycle ({})", o.end.reason);
     return p;
   }
   p.speed_made_good_m_s = t->speed_made_good_m_s;

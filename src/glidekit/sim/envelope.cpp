@@ -1,0 +1,75 @@
+#include "glidekit/sim/envelope.hpp"
+
+#include <cmath>
+
+#include "glidekit/dynamics/dynamics.hpp"
+
+namespace glidekit::sim {
+
+namespace {
+
+EndCondition ended(const Data& d, EndCode code, double value = 0, double limit = 0) {
+  EndCondition e;
+  e.code = code;
+  e.t_s = d.t_s;
+  e.cycles = static_cast<long>(d.cycles.size());
+  e.value = value;
+  e.limit = limit;
+  return e;
+}
+
+}  // namespace
+
+EndCondition check_end(const Model& m, const Data& d) {
+  const Settings& s = m.settings;
+  const double t = d.t_s;
+  if (!d.x.allFinite()) return ended(d, EndCode::non_finite_state);
+  const Vector3 p = dynamics::position(d.x);
+  const Vector3 e = dynamics::euler_from_quaternion(dynamics::attitude(d.x));
+  if (std::abs(e[1]) > s.max_abs_pitch_rad)
+    return ended(d, EndCode::pitch_envelope, e[1], s.max_abs_pitch_rad);
+  if (std::abs(e[0]) > s.max_abs_roll_rad)
+    return ended(d, EndCode::roll_envelope, e[0], s.max_abs_roll_rad);
+  // Angle of attack, once the glider flies (from its first inflection on, and above a speed:
+  // the launch from rest may slide tail first, and at rest the flow angle means nothing):
+  // beyond the limit the glider flies tail first, outside what the flight model describes.
+  const double speed = d.dyn.nu_r.head<3>().norm();
+  const double aoa = std::atan2(d.dyn.nu_r[2], d.dyn.nu_r[0]);
+  if (d.ctl.yoyo.inflections > 0 && speed > s.min_speed_for_aoa_m_s &&
+      std::abs(aoa) > s.max_abs_angle_of_attack_rad) {
+    EndCondition c =
+        ended(d, EndCode::angle_of_attack_envelope, aoa, s.max_abs_angle_of_attack_rad);
+    c.speed_m_s = speed;
+    return c;
+  }
+  if (speed > s.max_speed_m_s) return ended(d, EndCode::speed_envelope, speed, s.max_speed_m_s);
+  if (p.z() < 0) {
+    if (d.act.phase == actuators::Phase::surface) return ended(d, EndCode::surfaced);
+    // A broach: the glider came out of the water while diving or climbing. Diving after an
+    // inflection, the engine could not make it heavy before it got there.
+    EndCondition c = ended(d, EndCode::broached, p.z());
+    c.phase = d.act.phase;
+    c.after_inflection = d.ctl.yoyo.inflections > 0 && d.act.phase == actuators::Phase::dive;
+    c.since_inflection_s = t - d.ctl.yoyo.phase_start_s;
+    c.inflection_depth_m = d.inflection_depth_m;
+    c.inflection_rise_m_s = d.inflection_rise_m_s;
+    return c;
+  }
+  if (const std::optional<double> bottom = m.ocean->bottom_depth_m(); bottom && p.z() >= *bottom)
+    return ended(d, EndCode::hit_bottom, p.z(), *bottom);
+  if (!m.dyn.water.covers(p.z()) || !m.ocean->covers_depth(p.z()))
+    return ended(d, EndCode::outside_water_column, p.z(), m.max_depth_m);
+  // A current field whose data end (a gridded current with outside: error, ocean/current.hpp).
+  if (const ocean::CurrentField* c = m.dyn.current; c != nullptr && !c->covers(p, t)) {
+    EndCondition o = ended(d, EndCode::outside_current);
+    o.detail = c->outside_reason(p, t);
+    return o;
+  }
+  if (actuators::empty(m.actuators.battery, d.battery)) return ended(d, EndCode::battery_empty);
+  if (s.duration_s && t + 1e-9 >= *s.duration_s)
+    return ended(d, EndCode::duration, t, *s.duration_s);
+  if (t >= s.max_duration_s) return ended(d, EndCode::max_duration, t, s.max_duration_s);
+  return {};
+}
+
+}  // namespace glidekit::sim

@@ -1,0 +1,96 @@
+#include "glidekit/study/end_text.hpp"
+
+#include <fmt/format.h>
+
+#include "glidekit/core/types.hpp"
+
+namespace glidekit::study {
+
+namespace {
+
+std::string preflight_failure(const sim::Model& m, const sim::EndCondition& e) {
+  const bool dive = e.code == sim::EndCode::too_light_to_dive;
+  return fmt::format(
+      "{}: at {:.1f} m, with the engine fully {} ({:.0f} cc), vehicle '{}' ({:.3f} kg) is {:.0f} "
+      "g {} there: it cannot {} through its {:.0f}-{:.0f} m band (checked before flying)",
+      dive ? "too light to dive" : "too heavy to climb", e.depth_m, dive ? "in" : "out",
+      e.engine_volume_m3 * 1e6, m.vehicle->name, m.vehicle->mass_kg(), -1e3 * e.value,
+      dive ? "buoyant" : "heavy", dive ? "dive" : "climb", e.band_top_m, e.band_bottom_m);
+}
+
+std::string preflight_advice(const sim::EndCondition& e) {
+  const bool dive = e.code == sim::EndCode::too_light_to_dive;
+  return fmt::format(
+      "the engine's {:.0f} g of buoyancy change at this volume cannot make up the trim: {} {:.0f} "
+      "g of ballast (vehicle.components), {} a larger buoyancy_fraction or range_m3",
+      1e3 * e.engine_buoyancy_kg, dive ? "add" : "remove", -1e3 * e.value, dive ? "or" : "or give");
+}
+
+std::string outside(const char* what, const sim::EndCondition& e) {
+  return fmt::format("{} {:.1f} deg at t = {:.1f} s is outside the envelope (+/-{:.0f} deg)", what,
+                     e.value * kRadToDeg, e.t_s, e.limit * kRadToDeg);
+}
+
+}  // namespace
+
+io::EndText end_text(const sim::Model& m, const sim::EndCondition& e) {
+  using sim::EndCode;
+  switch (e.code) {
+    case EndCode::running:
+      return {"running", {}};
+    case EndCode::completed_cycles:
+      return {fmt::format("completed {} cycles", e.cycles), {}};
+    case EndCode::surfaced:
+      return {fmt::format("surfaced after {} cycles", e.cycles), {}};
+    case EndCode::battery_empty:
+      return {fmt::format("battery empty at t = {:.1f} s ({:.2f} days)", e.t_s, e.t_s / 86400.0),
+              {}};
+    case EndCode::duration:
+      return {fmt::format("reached the duration ({:.0f} s)", e.limit), {}};
+    case EndCode::max_duration:
+      return {fmt::format("reached the maximum duration ({:.0f} s)", e.limit), {}};
+    case EndCode::too_light_to_dive:
+    case EndCode::too_heavy_to_climb:
+      return {preflight_failure(m, e), preflight_advice(e)};
+    case EndCode::non_finite_state:
+      return {fmt::format("the state became NaN or infinite at t = {:.1f} s", e.t_s), {}};
+    case EndCode::pitch_envelope:
+      return {outside("pitch", e), {}};
+    case EndCode::roll_envelope:
+      return {outside("roll", e), {}};
+    case EndCode::angle_of_attack_envelope:
+      return {fmt::format("angle of attack {:.1f} deg at t = {:.1f} s (speed {:.2f} m/s) is "
+                          "outside the envelope (+/-{:.0f} deg)",
+                          e.value * kRadToDeg, e.t_s, e.speed_m_s, e.limit * kRadToDeg),
+              {}};
+    case EndCode::speed_envelope:
+      return {fmt::format("speed through the water {:.2f} m/s at t = {:.1f} s is above the "
+                          "envelope ({:.2f} m/s)",
+                          e.value, e.t_s, e.limit),
+              {}};
+    case EndCode::broached: {
+      std::string why =
+          fmt::format("broached the surface while {} at t = {:.1f} s",
+                      e.phase == actuators::Phase::dive ? "diving" : "climbing", e.t_s);
+      if (!e.after_inflection) return {why, {}};
+      why += fmt::format(", {:.0f} s after inflecting at {:.1f} m while rising at {:.2f} m/s",
+                         e.since_inflection_s, e.inflection_depth_m, e.inflection_rise_m_s);
+      return {why,
+              "the engine could not make the glider heavy before it reached the surface: try a "
+              "deeper mission.yoyo.climb_depth_m, a smaller buoyancy_fraction or a shallower "
+              "pitch_deg"};
+    }
+    case EndCode::hit_bottom:
+      return {fmt::format("hit the bottom ({:.1f} m) at t = {:.1f} s", e.limit, e.t_s), {}};
+    case EndCode::outside_water_column:
+      return {fmt::format("depth {:.1f} m at t = {:.1f} s is outside the water column the run "
+                          "was built for (to {:.1f} m)",
+                          e.value, e.t_s, e.limit),
+              {}};
+    case EndCode::outside_current:
+      return {e.detail, {}};
+  }
+  return {sim::end_code_name(e.code), {}};
+}
+
+}  // namespace glidekit::study
