@@ -1,5 +1,6 @@
 // The one NetCDF reading wrapper: a small RAII handle over NetCDF-C used by the current grid
-// reader (io/current_reader.cpp) and the Argo profile reader (io/profile_argo.cpp).
+// reader (io/current_reader.cpp), the Argo profile reader (io/profile_argo.cpp) and the
+// glider trajectory flight-record reader (io/flight_record_nc.cpp).
 //
 // Every failure is an InputError "FILE: what: NetCDF-C's message". check_not_truncated()
 // checks classic files (CDF-1, CDF-2, CDF-5) against truncation: cut short, NetCDF-C reads
