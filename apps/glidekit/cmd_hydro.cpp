@@ -11,6 +11,7 @@
 
 #include "command.hpp"
 #include "common.hpp"
+#include "glidekit/ocean/validity.hpp"
 #include "glidekit/study/reports.hpp"
 
 namespace glidekit::cli {
@@ -103,10 +104,10 @@ const bool registered = register_command(
            ->check(CLI::Range(1e-3, 10.0));
        sub.add_option("--temperature-c", o->drag.temperature_c,
                       "Water temperature for the viscosity of the drag breakdown (default 10)")
-           ->check(CLI::Range(-2.5, 40.0));
+           ->check(CLI::Range(ocean::kTemperatureRange.lo, ocean::kTemperatureRange.hi));
        sub.add_option("--salinity-psu", o->drag.salinity_psu,
                       "Water salinity for the viscosity of the drag breakdown (default 35)")
-           ->check(CLI::Range(0.0, 42.0));
+           ->check(CLI::Range(ocean::kSalinityRange.lo, ocean::kSalinityRange.hi));
        return [o] {
          const bool has_run = !o->run.run_file.empty();
          const io::RunTree run = has_run ? io::load_run(o->run.run_file) : io::RunTree();

@@ -18,6 +18,7 @@
 #include "glidekit/io/ocean_config.hpp"
 #include "glidekit/io/sim_config.hpp"
 #include "glidekit/ocean/seawater.hpp"
+#include "glidekit/ocean/validity.hpp"
 #include "glidekit/ocean/viscosity.hpp"
 #include "glidekit/sim/steady_turn.hpp"
 #include "glidekit/vehicle/hull_volume.hpp"
@@ -72,8 +73,10 @@ json vec(const Vector3& v) {
 json hydro_doc(const io::RunTree& tree, double rho, const DragQuery& q) {
   check_option("--density-kg-m3", rho, 900.0, 1100.0);
   check_option("--speed-m-s", q.speed_m_s, 0.0, 10.0, true);
-  check_option("--temperature-c", q.temperature_c, -2.5, 40.0);
-  check_option("--salinity-psu", q.salinity_psu, 0.0, 42.0);
+  check_option("--temperature-c", q.temperature_c, ocean::kTemperatureRange.lo,
+               ocean::kTemperatureRange.hi);
+  check_option("--salinity-psu", q.salinity_psu, ocean::kSalinityRange.lo,
+               ocean::kSalinityRange.hi);
   cfg::Reader vr = tree.section("vehicle");
   const io::VehicleConfig vc = io::read_vehicle_config(vr, rho);
   const vehicle::Vehicle& v = *vc.vehicle;
