@@ -144,7 +144,7 @@ TEST(AltitudeAndBottom, AltitudeAboveTheClimbDepthIsAnErrorNamingBothKeys) {
   // Exactly at the climb depth (300 - 290 = 10 m) is no cycle either; just below it flies.
   e = sim_error(base + "mission: {builtin: default, yoyo: {altitude_m: 290}}\n");
   EXPECT_NE(e.find("mission.yoyo.altitude_m"), std::string::npos) << e;
-  EXPECT_EQ(sim_error(base + "mission: {builtin: default, yoyo: {altitude_m: 50}}\n"),
+  EXPECT_EQ(sim_error(base + "mission: {builtin: default, yoyo: {altitude_m: 25}}\n"),
             "(no InputError)");
   // The mission's own bottom depth, without one in the ocean.
   e = sim_error(

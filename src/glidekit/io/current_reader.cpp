@@ -419,7 +419,8 @@ CurrentGridFile read_current_netcdf(const fs::path& path, const NetcdfCurrentNam
 // Config.
 
 std::shared_ptr<const ocean::CurrentField> read_current(cfg::Reader& r,
-                                                        const ocean::LocalOrigin& origin) {
+                                                        const ocean::LocalOrigin& origin,
+                                                        const std::optional<RunStart>& run_start) {
   const std::string type = r.choice("type", {"none", "uniform", "profile", "gridded"});
   if (type == "none") return std::make_shared<ocean::NoCurrent>();
 
@@ -480,7 +481,14 @@ std::shared_ptr<const ocean::CurrentField> read_current(cfg::Reader& r,
   names.north_variable = r.string_or("north_variable", "");
   names.up_variable = r.string_or("up_variable", "");
   std::optional<double> start;
-  if (const auto s = r.optional_string("start_time")) {
+  if (run_start) {
+    if (r.has("start_time"))
+      r.fail("start_time",
+             fmt::format("the run's start is {} ({}); remove ocean.current.start_time (one owner "
+                         "of the start time)",
+                         run_start->where, format_utc_time(run_start->unix_s)));
+    start = run_start->unix_s;
+  } else if (const auto s = r.optional_string("start_time")) {
     start = parse_utc_time(*s);
     if (!start) {
       r.fail(
@@ -503,9 +511,11 @@ std::shared_ptr<const ocean::CurrentField> read_current(cfg::Reader& r,
       const double lo = std::min(first, last) + file.time_reference_unix_s;
       const double hi = std::max(first, last) + file.time_reference_unix_s;
       if (*start < lo || *start > hi) {
-        r.fail("start_time",
-               fmt::format("{} is outside the time axis of {} ({} to {})", format_utc_time(*start),
-                           p.string(), format_utc_time(lo), format_utc_time(hi)));
+        const std::string why =
+            fmt::format("{} is outside the time axis of {} ({} to {})", format_utc_time(*start),
+                        p.string(), format_utc_time(lo), format_utc_time(hi));
+        if (run_start) throw InputError(run_start->where + ": " + why);
+        r.fail("start_time", why);
       }
     }
     for (double& v : t) v += shift;
@@ -514,9 +524,11 @@ std::shared_ptr<const ocean::CurrentField> read_current(cfg::Reader& r,
   return std::make_shared<ocean::GriddedCurrent>(std::move(file.grid), origin, policy);
 }
 
-std::shared_ptr<const ocean::CurrentField> read_ocean_current(cfg::Reader& ocean_section,
-                                                              const ocean::LocalOrigin& origin) {
-  if (auto c = ocean_section.optional_section("current")) return read_current(*c, origin);
+std::shared_ptr<const ocean::CurrentField> read_ocean_current(
+    cfg::Reader& ocean_section, const ocean::LocalOrigin& origin,
+    const std::optional<RunStart>& run_start) {
+  if (auto c = ocean_section.optional_section("current"))
+    return read_current(*c, origin, run_start);
   return std::make_shared<ocean::NoCurrent>();
 }
 

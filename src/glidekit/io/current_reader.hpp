@@ -8,7 +8,8 @@
 //             inline lists depth_m, east_m_s, north_m_s (optional up_m_s)
 //   gridded:  file: PATH.nc; optional east_variable, north_variable, up_variable ("none" to
 //             ignore a vertical velocity in the file); start_time (ISO-8601 UTC, the file time
-//             of the run's t = 0; default: the first time in the file);
+//             of the run's t = 0; default: mission.start_utc when the run gives it (then
+//             start_time is an error: one owner), else the first time in the file);
 //             outside: hold | zero | error (default error)
 //
 // NetCDF (CF conventions 1.x, as CMEMS and HYCOM distribute currents):
@@ -48,12 +49,23 @@
 
 namespace glidekit::io {
 
-/// The `ocean.current` section (r is that section's reader) => a current field.
-std::shared_ptr<const ocean::CurrentField> read_current(cfg::Reader& r,
-                                                        const ocean::LocalOrigin& origin);
+/// The run's start in UTC when the run states it (`mission.start_utc`, the one owner of the
+/// run's calendar start): seconds since 1970, and where it was given ("run.yaml:4:3:
+/// mission.start_utc"), for messages.
+struct RunStart {
+  double unix_s = 0;
+  std::string where;
+};
+
+/// The `ocean.current` section (r is that section's reader) => a current field. With a run
+/// start, a gridded current's run time 0 is that start, and its own start_time is refused.
+std::shared_ptr<const ocean::CurrentField> read_current(
+    cfg::Reader& r, const ocean::LocalOrigin& origin,
+    const std::optional<RunStart>& run_start = std::nullopt);
 /// The `ocean` section: its optional `current` subsection, NoCurrent when absent.
-std::shared_ptr<const ocean::CurrentField> read_ocean_current(cfg::Reader& ocean,
-                                                              const ocean::LocalOrigin& origin);
+std::shared_ptr<const ocean::CurrentField> read_ocean_current(
+    cfg::Reader& ocean, const ocean::LocalOrigin& origin,
+    const std::optional<RunStart>& run_start = std::nullopt);
 
 /// A current profile as read from CSV (before DepthProfileCurrent validates it).
 struct CurrentProfileTable {

@@ -8,6 +8,7 @@
 
 #include "glidekit/core/config_ranges.hpp"
 #include "glidekit/core/error.hpp"
+#include "glidekit/io/bathymetry_reader.hpp"
 #include "glidekit/io/profile_readers.hpp"
 #include "glidekit/io/run_file.hpp"
 
@@ -100,7 +101,7 @@ ocean::ProfileLevels read_profile_levels(cfg::Reader& pr, std::optional<double> 
 
 }  // namespace
 
-ocean::Ocean read_ocean(cfg::Reader& r) {
+ocean::Ocean read_ocean(cfg::Reader& r, const std::optional<RunStart>& run_start) {
   const std::string eos_name = r.choice_or("eos", {"teos10", "eos80"}, "teos10");
   const std::optional<double> lat = r.optional_number(
       "latitude_deg", cfg::range(ocean::kLatitudeRange.lo, ocean::kLatitudeRange.hi));
@@ -146,9 +147,20 @@ ocean::Ocean read_ocean(cfg::Reader& r) {
 
   std::shared_ptr<const ocean::CurrentField> current;
 #if GLIDEKIT_HAVE_CURRENT_READER
-  if (auto cr = r.optional_section("current")) current = read_current(*cr, origin);
+  if (auto cr = r.optional_section("current")) current = read_current(*cr, origin, run_start);
+#else
+  (void)run_start;
 #endif
-  return ocean::Ocean(std::move(profile), origin, bottom, std::move(current));
+  std::shared_ptr<const ocean::Bathymetry> bathymetry;
+  if (auto br = r.optional_section("bathymetry")) {
+    if (bottom)
+      br->fail_here(
+          "give either ocean.bottom_depth_m (a constant bottom) or ocean.bathymetry (a grid), "
+          "not both");
+    bathymetry = read_bathymetry(*br, origin);
+  }
+  return ocean::Ocean(std::move(profile), origin, bottom, std::move(current),
+                      std::move(bathymetry));
 }
 
 }  // namespace glidekit::io

@@ -4,7 +4,8 @@
 //     eos: teos10                 # teos10 | eos80
 //     latitude_deg: 37.5533       # origin of the local frame; default: the profile file's
 //     longitude_deg: 130.9317     #   position (Argo, Sea-Bird NMEA), else required
-//     bottom_depth_m: 1500        # optional, constant
+//     bottom_depth_m: 1500        # optional, constant; or
+//     bathymetry: {file: gebco.nc, outside: error}   # a GEBCO grid (io/bathymetry_reader.hpp)
 //     profile:                    # exactly one of builtin, file, uniform
 //       builtin: east-sea-summer  #   data/ocean/NAME.csv
 //       file: ctd.cnv             #   relative to the YAML that wrote it
@@ -20,12 +21,17 @@
 //     current: {...}              # optional; io::read_current
 #pragma once
 
+#include <optional>
+
 #include "glidekit/core/config.hpp"
+#include "glidekit/io/current_reader.hpp"
 #include "glidekit/ocean/ocean.hpp"
 
 namespace glidekit::io {
 
 /// Reads the section (throws InputError at the offending key) and the profile file it names.
-ocean::Ocean read_ocean(cfg::Reader& ocean_section);
+/// `run_start`: the run's UTC start (mission.start_utc), which a gridded current follows.
+ocean::Ocean read_ocean(cfg::Reader& ocean_section,
+                        const std::optional<RunStart>& run_start = std::nullopt);
 
 }  // namespace glidekit::io

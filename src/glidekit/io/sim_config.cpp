@@ -10,6 +10,7 @@
 #include "glidekit/dynamics/dynamics.hpp"
 #include "glidekit/hydro/hydro_schema.hpp"
 #include "glidekit/io/ocean_config.hpp"
+#include "glidekit/io/utc_time.hpp"
 #include "glidekit/vehicle/vehicle_schema.hpp"
 
 namespace glidekit::io {
@@ -115,13 +116,26 @@ void check_depths(cfg::Reader& mr, cfg::Reader& sr, const sim::Model& m,
 
 // mission.yoyo.altitude_m against the bottom (ocean.bottom_depth_m, else
 // mission.yoyo.bottom_depth_m): the dive inflects at bottom - altitude, which must lie below
-// the climb depth, or every "cycle" is a few seconds of inflecting at the top.
+// the climb depth, or every "cycle" is a few seconds of inflecting at the top. (With a
+// bathymetry grid the bottom is its deepest point.)
 void check_altitude(cfg::Reader& mission, const control::YoyoParams& y,
-                    const std::optional<double>& ocean_bottom_m) {
+                    const std::optional<double>& ocean_bottom_m, double altimeter_range_m) {
   if (!y.altitude_m) return;
   const bool from_ocean = ocean_bottom_m.has_value();
   const std::optional<double> bottom = from_ocean ? ocean_bottom_m : y.bottom_depth_m;
-  if (!bottom || *bottom - *y.altitude_m > y.climb_depth_m) return;
+  if (!bottom) return;
+  if (*bottom - *y.altitude_m > y.climb_depth_m) {
+    // The ocean's bottom is seen through the altimeter: an altitude beyond its range is never
+    // measured, and the dive would run into the bottom.
+    if (from_ocean && *y.altitude_m > altimeter_range_m)
+      mission.section("yoyo").fail(
+          "altitude_m",
+          fmt::format("{} m above the bottom is beyond the altimeter's range "
+                      "(vehicle.altimeter_range_m = {} m): the glider would never see the bottom "
+                      "in time; expected mission.yoyo.altitude_m at most {} m",
+                      *y.altitude_m, altimeter_range_m, altimeter_range_m));
+    return;
+  }
   cfg::Reader yr = mission.section("yoyo");
   yr.fail("altitude_m",
           fmt::format("{} m above the bottom at {} = {} m puts the dive's inflection at {} m, not "
@@ -153,6 +167,9 @@ VehicleConfig read_vehicle_config(cfg::Reader& vr, double rho_kg_m3) {
   c.actuators = read_actuators(vr, *v);
   c.depth_rating_m =
       vr.optional_number("depth_rating_m", cfg::range_open_low(0.0, cfg::kMaxOceanDepthM));
+  // CHOICE: 30 m. Slocum's altimeter is a 170 kHz Airmar unit (docs/bathymetry.md); pilots
+  // inflect 10-20 m above the bottom with it (OOI Pioneer array), well inside 30 m.
+  c.altimeter_range_m = vr.number_or("altimeter_range_m", 30.0, cfg::range_open_low(0.0, 1000.0));
   return c;
 }
 
@@ -160,9 +177,24 @@ SimRun read_sim_run(const RunTree& run, const SimOverrides& overrides) {
   SimRun out;
   sim::Model& m = out.model;
 
+  // The run's calendar start, mission.start_utc: read first, a gridded current follows it.
+  std::optional<RunStart> start;
+  {
+    cfg::Reader mission = run.section("mission");
+    if (const auto text = mission.optional_string("start_utc")) {
+      const auto t = parse_utc_time(*text);
+      if (!t)
+        mission.fail("start_utc",
+                     fmt::format("expected an ISO-8601 UTC time such as 2026-01-01T00:00:00Z, "
+                                 "got '{}'",
+                                 *text));
+      start = RunStart{*t, mission.mark_of("start_utc").str() + ": mission.start_utc"};
+    }
+  }
   cfg::Reader orr = run.section("ocean");
-  auto ocean = std::make_shared<const ocean::Ocean>(read_ocean(orr));
+  auto ocean = std::make_shared<const ocean::Ocean>(read_ocean(orr, start));
   m.ocean = ocean;
+  m.start_utc_unix_s = start ? std::optional<double>(start->unix_s) : ocean->start_time_unix_s();
 
   cfg::Reader vr = run.section("vehicle");
   VehicleConfig vc = read_vehicle_config(vr, ocean->density(0.0));
@@ -180,7 +212,8 @@ SimRun read_sim_run(const RunTree& run, const SimOverrides& overrides) {
       : v->steering == vehicle::Steering::roll ? v->moving_mass.max_roll_rad
                                                : 0.0;
   m.control = control::read_control(mr, &sr, *v, max_steering_rad);
-  check_altitude(mr, m.control.yoyo, ocean->bottom_depth_m());
+  m.altimeter_range_m = vc.altimeter_range_m;
+  check_altitude(mr, m.control.yoyo, ocean->bottom_depth_m(), m.altimeter_range_m);
   if (overrides.cycles) m.control.yoyo.cycles = *overrides.cycles;
   read_settings(sr, m.settings, m.control.heading.heading_rad);
   if (overrides.duration_s) m.settings.duration_s = *overrides.duration_s;

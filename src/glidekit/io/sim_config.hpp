@@ -73,6 +73,9 @@ struct VehicleConfig {
   /// `vehicle.depth_rating_m`: the deepest the pressure hull may go, when the vehicle file
   /// states it; a mission below it is refused (read_sim_run).
   std::optional<double> depth_rating_m;
+  /// `vehicle.altimeter_range_m`: how far the altimeter sees the bottom (default 30 m,
+  /// docs/bathymetry.md).
+  double altimeter_range_m = 30.0;
 };
 VehicleConfig read_vehicle_config(cfg::Reader& vr, double rho_kg_m3);
 

@@ -70,6 +70,11 @@ const std::map<std::string, CfInfo>& cf_names() {
 
 }  // namespace
 
+std::optional<double> run_start_utc(const sim::Model& m) {
+  if (m.start_utc_unix_s) return m.start_utc_unix_s;
+  return m.ocean ? m.ocean->start_time_unix_s() : std::nullopt;
+}
+
 std::string phase_flag_meanings() {
   std::string out;
   for (const auto p :
@@ -130,7 +135,7 @@ nlohmann::json summary_json(const sim::Model& m, const sim::Summary& s) {
   j["end_advice"] = s.end_advice;
   j["failed"] = s.failed;
   // The UTC time of t = 0 when the run is tied to calendar time (a gridded current's time).
-  const std::optional<double> start = m.ocean ? m.ocean->start_time_unix_s() : std::nullopt;
+  const std::optional<double> start = run_start_utc(m);
   j["start_time_utc"] = start ? nlohmann::json(format_utc_time(*start)) : nlohmann::json();
   j["integrator"] = m.settings.integrator == sim::IntegratorKind::rk4 ? "rk4" : "dopri5";
   j["step_s"] = m.settings.step_s;
@@ -217,7 +222,7 @@ void write_trajectory_netcdf(const std::filesystem::path& path, const sim::Model
     text(NC_GLOBAL, "source", "glidekit simulate (6-DOF, Fossen 2021)");
     // With a calendar start (a gridded current's time) time_s counts from it, in UTC;
     // otherwise the run's start is placed at the reference epoch 2000-01-01.
-    const std::optional<double> start = m.ocean ? m.ocean->start_time_unix_s() : std::nullopt;
+    const std::optional<double> start = run_start_utc(m);
     std::string time_units = column_units("time_s");
     if (start) {
       std::string iso = format_utc_time(*start);  // "2024-07-01T03:00:00Z"
@@ -227,7 +232,7 @@ void write_trajectory_netcdf(const std::filesystem::path& path, const sim::Model
     }
     text(NC_GLOBAL, "comment",
          start ? "time is elapsed time since the start of the run, " + format_utc_time(*start) +
-                     " (the time of the run's gridded current)."
+                     " (mission.start_utc, or the time of the run's gridded current)."
                : std::string("time is elapsed time since the start of the run; the run's start "
                              "is placed at the reference epoch 2000-01-01."));
     int traj = -1;

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <vector>
 
 #include "glidekit/io/sim_config.hpp"
@@ -15,6 +16,10 @@ namespace glidekit::io {
 
 /// The summary as `glidekit simulate --json` prints it.
 nlohmann::json summary_json(const sim::Model& m, const sim::Summary& s);
+
+/// The UTC time of the run's t = 0 (seconds since 1970): Model::start_utc_unix_s
+/// (mission.start_utc), else the ocean's (a gridded current's start); nullopt without one.
+std::optional<double> run_start_utc(const sim::Model& m);
 
 /// The CF flag_meanings of the `phase` column, in the order of its flag_values 0, 1, 2
 /// (actuators::Phase): "dive climb surface".

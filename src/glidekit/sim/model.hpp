@@ -55,6 +55,12 @@ struct Model {
   /// Rudder sign: the actuator's positive deflection turns to starboard (actuators/rudder.hpp);
   /// Prestero's delta_r (hydro) positive turns to port (N_uudr < 0), so delta_r = -angle.
   double rudder_to_hydro = -1.0;
+  /// The UTC time of the run's t = 0 (seconds since 1970), when the run has one:
+  /// mission.start_utc, else a gridded current's start (io::read_sim_run).
+  std::optional<double> start_utc_unix_s;
+  /// The altimeter's range, m (vehicle.altimeter_range_m): the altitude above the bottom is
+  /// measured only within it (docs/bathymetry.md).
+  double altimeter_range_m = 30.0;
   /// Replace the sampled ocean with a given water table (tests of a strictly uniform ocean).
   std::optional<dynamics::WaterTable> water_override;
 

@@ -250,7 +250,9 @@ bool tick(const Model& m, Data& d) {
   evaluate(m, d, t0, d.x);
   control::Measurements meas;
   meas.depth_m = p.z();
-  if (m.ocean->bottom_depth_m()) meas.altitude_m = *m.ocean->bottom_depth_m() - p.z();
+  // The altimeter: the altitude above the bottom under the glider, within its range.
+  if (const auto b = m.ocean->bottom_depth_at(p); b && *b - p.z() <= m.altimeter_range_m)
+    meas.altitude_m = *b - p.z();
   meas.pitch_rad = e[1];
   meas.yaw_rad = e[2];
   // Heading rate from the body rates, as a glider's attitude sensor gives it (Fossen 2021,
@@ -357,10 +359,14 @@ bool tick(const Model& m, Data& d) {
                "deeper mission.yoyo.climb_depth_m, a smaller buoyancy_fraction or a shallower "
                "pitch_deg");
   }
-  if (m.ocean->bottom_depth_m() && p1.z() >= *m.ocean->bottom_depth_m())
-    return end(
-        d, fmt::format("hit the bottom ({:.1f} m) at t = {:.1f} s", *m.ocean->bottom_depth_m(), t1),
-        true);
+  // Grounding: at or below the bottom under the glider (a bathymetry's, or the constant).
+  if (const auto b = m.ocean->bottom_depth_at(p1); b && p1.z() >= *b)
+    return end(d,
+               fmt::format("hit the bottom ({:.1f} m) at t = {:.1f} s, {:.0f} m north and {:.0f} "
+                           "m east of the launch point",
+                           *b, t1, p1.x(), p1.y()),
+               true);
+  if (!m.ocean->covers_bottom(p1)) return end(d, m.ocean->bathymetry()->outside_reason(p1), true);
   if (!m.dyn.water.covers(p1.z()) || !m.ocean->covers_depth(p1.z()))
     return end(d,
                fmt::format("depth {:.1f} m at t = {:.1f} s is outside the water column the run "
