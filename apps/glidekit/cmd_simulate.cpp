@@ -1,7 +1,7 @@
 // glidekit simulate: fly a run (6-DOF dynamics, actuators, controllers, energy account).
 //
 //   glidekit simulate [RUN.yaml] [--vehicle NAME|FILE] [--set K=V] [--out DIR]
-//                     [--cycles N | --duration-s T] [--json]
+//                     [--cycles N | --duration-s T] [--og1 FILE.nc] [--json]
 // --out DIR (or the run's output.dir) must be absent or a folder holding only simulate's files:
 // the set is written beside it and swapped into place as a whole (io/output.hpp OutputDir).
 // Exit 0 when the run ends normally (cycles done, duration reached, battery empty); 1 when it
@@ -12,10 +12,12 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 
 #include "command.hpp"
 #include "common.hpp"
 #include "glidekit/core/error.hpp"
+#include "glidekit/io/og1_output.hpp"
 #include "glidekit/io/output.hpp"
 #include "glidekit/io/sim_config.hpp"
 #include "glidekit/io/sim_output.hpp"
@@ -29,6 +31,7 @@ struct Options {
   RunOptions run;
   std::string vehicle;
   std::string out;
+  std::string og1;
   std::int64_t cycles = 0;
   double duration_s = 0;
 };
@@ -64,13 +67,19 @@ int simulate(const Options& o) {
                      d.cycles.size());
       }
     };
-  const study::SimOutcome outcome = study::simulate(tree, ov, std::nullopt, show);
+  // The OG1 file is written from the recorded time series: keep it when one is asked for.
+  const std::optional<bool> record = o.og1.empty() ? std::nullopt : std::optional<bool>(true);
+  const study::SimOutcome outcome = study::simulate(tree, ov, record, show);
   if (progress) std::fprintf(stderr, "\r%60s\r", "");
   const io::SimRun& r = outcome.run;
   const sim::Data& d = outcome.data;
   const sim::Summary& s = outcome.summary;
   std::vector<std::filesystem::path> written;
   if (r.output.dir) written = io::write_sim_outputs(*r.output.dir, r.output, r.model, d, s);
+  if (!o.og1.empty()) {
+    io::write_og1_netcdf(o.og1, r.model, d);
+    written.emplace_back(o.og1);
+  }
 
   if (o.run.json) {
     print_json(io::summary_json(r.model, s));
@@ -111,6 +120,8 @@ const bool registered = register_command(
        sub.add_option("--out", o->out,
                       "Write time_series.csv, cycles.csv, summary.json and "
                       "trajectory.nc into DIR");
+       sub.add_option("--og1", o->og1,
+                      "Also write the run as an OceanGliders 1.0 (OG1.0) trajectory NetCDF file");
        add_vehicle_option(sub, o->vehicle);
        auto* c =
            sub.add_option("--cycles", o->cycles, "Number of yo-yo cycles (mission.yoyo.cycles)")
