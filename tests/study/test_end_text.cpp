@@ -35,10 +35,11 @@ TEST(EndText, OnlyTheEndsOfARunThatFlewAsAskedAreNotFailures) {
   for (EndCode c : {EndCode::running, EndCode::completed_cycles, EndCode::surfaced,
                     EndCode::battery_empty, EndCode::duration, EndCode::max_duration})
     EXPECT_FALSE(sim::is_failure(c)) << sim::end_code_name(c);
-  for (EndCode c : {EndCode::too_light_to_dive, EndCode::too_heavy_to_climb,
-                    EndCode::non_finite_state, EndCode::pitch_envelope, EndCode::roll_envelope,
-                    EndCode::angle_of_attack_envelope, EndCode::speed_envelope, EndCode::broached,
-                    EndCode::hit_bottom, EndCode::outside_water_column, EndCode::outside_current})
+  for (EndCode c :
+       {EndCode::too_light_to_dive, EndCode::too_heavy_to_climb, EndCode::non_finite_state,
+        EndCode::pitch_envelope, EndCode::roll_envelope, EndCode::angle_of_attack_envelope,
+        EndCode::speed_envelope, EndCode::broached, EndCode::hit_bottom,
+        EndCode::outside_bathymetry, EndCode::outside_water_column, EndCode::outside_current})
     EXPECT_TRUE(sim::is_failure(c)) << sim::end_code_name(c);
 }
 

@@ -48,6 +48,8 @@ const char* end_code_name(EndCode c) noexcept {
       return "broached";
     case EndCode::hit_bottom:
       return "hit_bottom";
+    case EndCode::outside_bathymetry:
+      return "outside_bathymetry";
     case EndCode::outside_water_column:
       return "outside_water_column";
     case EndCode::outside_current:

@@ -29,7 +29,8 @@ enum class EndCode : std::uint8_t {
   angle_of_attack_envelope,  // value: angle of attack (rad), limit: its bound; speed_m_s
   speed_envelope,            // value: speed through the water (m/s), limit: its bound
   broached,                  // above the surface while diving or climbing (see BroachDetail)
-  hit_bottom,                // limit: the bottom depth (m)
+  hit_bottom,                // limit: the bottom depth under the glider (m); north_m, east_m
+  outside_bathymetry,        // detail: the bathymetry's description of the point and its extent
   outside_water_column,      // value: depth (m), limit: the deepest depth the run sampled
   outside_current,           // detail: the current field's own description of its extent
 };
@@ -41,11 +42,12 @@ const char* end_code_name(EndCode c) noexcept;
 
 struct EndCondition {
   EndCode code = EndCode::running;
-  double t_s = 0;        // when
-  long cycles = 0;       // cycles completed by then
-  double value = 0;      // the quantity that left its range (SI units, see EndCode)
-  double limit = 0;      // its bound
-  double speed_m_s = 0;  // through the water (angle_of_attack_envelope)
+  double t_s = 0;                  // when
+  long cycles = 0;                 // cycles completed by then
+  double value = 0;                // the quantity that left its range (SI units, see EndCode)
+  double limit = 0;                // its bound
+  double speed_m_s = 0;            // through the water (angle_of_attack_envelope)
+  double north_m = 0, east_m = 0;  // where, from the launch point (hit_bottom)
   // The pre-flight check (too_light_to_dive, too_heavy_to_climb): where and by how much.
   double depth_m = 0, engine_volume_m3 = 0, band_top_m = 0, band_bottom_m = 0;
   double engine_buoyancy_kg = 0;  // the engine's buoyancy change at that volume, rho * E

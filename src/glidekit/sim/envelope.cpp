@@ -55,8 +55,19 @@ EndCondition check_end(const Model& m, const Data& d) {
     c.inflection_rise_m_s = d.inflection_rise_m_s;
     return c;
   }
-  if (const std::optional<double> bottom = m.ocean->bottom_depth_m(); bottom && p.z() >= *bottom)
-    return ended(d, EndCode::hit_bottom, p.z(), *bottom);
+  // Grounding: at or below the bottom under the glider (a bathymetry's, or the constant).
+  if (const std::optional<double> bottom = m.ocean->bottom_depth_at(p);
+      bottom && p.z() >= *bottom) {
+    EndCondition c = ended(d, EndCode::hit_bottom, p.z(), *bottom);
+    c.north_m = p.x();
+    c.east_m = p.y();
+    return c;
+  }
+  if (!m.ocean->covers_bottom(p)) {
+    EndCondition o = ended(d, EndCode::outside_bathymetry);
+    o.detail = m.ocean->bathymetry()->outside_reason(p);
+    return o;
+  }
   if (!m.dyn.water.covers(p.z()) || !m.ocean->covers_depth(p.z()))
     return ended(d, EndCode::outside_water_column, p.z(), m.max_depth_m);
   // A current field whose data end (a gridded current with outside: error, ocean/current.hpp).

@@ -12,7 +12,9 @@ control::Measurements measure(const Model& m, const Data& d) noexcept {
   const Vector3 e = dynamics::euler_from_quaternion(dynamics::attitude(d.x));
   control::Measurements meas;
   meas.depth_m = p.z();
-  if (m.ocean->bottom_depth_m()) meas.altitude_m = *m.ocean->bottom_depth_m() - p.z();
+  // The altimeter: the altitude above the bottom under the glider, within its range.
+  if (const auto b = m.ocean->bottom_depth_at(p); b && *b - p.z() <= m.altimeter_range_m)
+    meas.altitude_m = *b - p.z();
   meas.pitch_rad = e[1];
   meas.yaw_rad = e[2];
   // Heading rate from the body rates, as a glider's attitude sensor gives it (Fossen 2021,

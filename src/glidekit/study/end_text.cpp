@@ -81,7 +81,12 @@ io::EndText end_text(const sim::Model& m, const sim::EndCondition& e) {
               "pitch_deg"};
     }
     case EndCode::hit_bottom:
-      return {fmt::format("hit the bottom ({:.1f} m) at t = {:.1f} s", e.limit, e.t_s), {}};
+      return {fmt::format("hit the bottom ({:.1f} m) at t = {:.1f} s, {:.0f} m north and {:.0f} m "
+                          "east of the launch point",
+                          e.limit, e.t_s, e.north_m, e.east_m),
+              {}};
+    case EndCode::outside_bathymetry:
+      return {e.detail, {}};
     case EndCode::outside_water_column:
       return {fmt::format("depth {:.1f} m at t = {:.1f} s is outside the water column the run "
                           "was built for (to {:.1f} m)",
