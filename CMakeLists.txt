@@ -13,6 +13,22 @@ option(GLIDEKIT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 option(GLIDEKIT_BUILD_TESTS "Build the tests" ON)
 option(GLIDEKIT_BUILD_BENCH "Build the benchmarks" ON)
 option(GLIDEKIT_BUILD_PYTHON "Build the Python module" ON)
+# Whole-build speed-ups (docs/performance.md, "CI time"): a unity build (several .cpp of a target
+# compiled as one translation unit) and precompiled third-party headers. They pay for a build
+# from scratch (CI: no compiler cache) and cost an incremental one (an edit recompiles its
+# whole unity batch; ccache cannot cache PCH users), so they default to ON only when no
+# compiler cache is set as the launcher (helper-env.sh sets ccache for the developers).
+if(CMAKE_CXX_COMPILER_LAUNCHER MATCHES "ccache")
+  set(_glidekit_full_build_default OFF)
+else()
+  set(_glidekit_full_build_default ON)
+endif()
+option(GLIDEKIT_UNITY "Unity build (CMAKE_UNITY_BUILD)" ${_glidekit_full_build_default})
+option(GLIDEKIT_PCH "Precompile the heavy third-party headers" ${_glidekit_full_build_default})
+if(GLIDEKIT_UNITY AND NOT DEFINED CMAKE_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+endif()
 
 include(GNUInstallDirs)
 include(cmake/glidekit_module.cmake)
@@ -41,6 +57,17 @@ if(GLIDEKIT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# The linker: lld (scripts/install-deps) when installed; it links the ASan test binaries in a
+# fraction of GNU ld's time (docs/performance.md, "CI time").
+option(GLIDEKIT_LLD "Link with lld when it is installed" ON)
+if(GLIDEKIT_LLD)
+  find_program(GLIDEKIT_LD_LLD NAMES ld.lld)
+  if(GLIDEKIT_LD_LLD)
+    add_link_options(-fuse-ld=lld)
+  endif()
+endif()
+# After the compile options above: the PCH hosts must be compiled with the same flags as their users.
+include(cmake/glidekit_pch.cmake)
 
 # Data files (built-in vehicles, oceans, runs) are found at run time relative to the
 # executable (<prefix>/share/glidekit/data), then through GLIDEKIT_DATA_DIR, then in the

@@ -8,6 +8,9 @@ function(glidekit_module name)
     add_library(glidekit_${name} STATIC ${_sources})
     target_include_directories(glidekit_${name} PUBLIC "${PROJECT_SOURCE_DIR}/src")
     target_link_libraries(glidekit_${name} PUBLIC ${ARG_DEPS})
+    if(TARGET glidekit_pch_lib)
+      target_precompile_headers(glidekit_${name} REUSE_FROM glidekit_pch_lib)
+    endif()
   else()
     add_library(glidekit_${name} INTERFACE)
     target_include_directories(glidekit_${name} INTERFACE "${PROJECT_SOURCE_DIR}/src")
@@ -27,6 +30,9 @@ function(glidekit_test name)
   add_executable(test_${name} ${_sources})
   target_link_libraries(test_${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
   target_include_directories(test_${name} PRIVATE "${PROJECT_SOURCE_DIR}/tests")  # support/
+  if(TARGET glidekit_pch_test)
+    target_precompile_headers(test_${name} REUSE_FROM glidekit_pch_test)
+  endif()
   target_compile_definitions(test_${name} PRIVATE
     GLIDEKIT_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
     GLIDEKIT_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"

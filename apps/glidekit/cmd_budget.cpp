@@ -11,7 +11,8 @@
 #include "glidekit/analysis/buoyancy_budget.hpp"
 #include "glidekit/io/sim_config.hpp"
 
-namespace glidekit::cli {
+// A namespace per command file: the unity build compiles several of them as one translation unit.
+namespace glidekit::cli::cmd_budget {
 namespace {
 
 struct Options {
@@ -156,4 +157,4 @@ const bool registered = register_command(
      }});
 
 }  // namespace
-}  // namespace glidekit::cli
+}  // namespace glidekit::cli::cmd_budget

@@ -29,7 +29,8 @@
 #include "glidekit/study/calibrate.hpp"
 #include "glidekit/study/reports.hpp"
 
-namespace glidekit::cli {
+// A namespace per command file: the unity build compiles several of them as one translation unit.
+namespace glidekit::cli::cmd_calibrate {
 namespace {
 
 struct Options {
@@ -197,4 +198,4 @@ const bool registered = register_command(
      }});
 
 }  // namespace
-}  // namespace glidekit::cli
+}  // namespace glidekit::cli::cmd_calibrate

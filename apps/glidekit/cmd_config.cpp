@@ -6,7 +6,8 @@
 #include "common.hpp"
 #include "glidekit/io/sim_config.hpp"
 
-namespace glidekit::cli {
+// A namespace per command file: the unity build compiles several of them as one translation unit.
+namespace glidekit::cli::cmd_config {
 namespace {
 
 struct Options {
@@ -65,4 +66,4 @@ const bool registered = register_command(
      }});
 
 }  // namespace
-}  // namespace glidekit::cli
+}  // namespace glidekit::cli::cmd_config

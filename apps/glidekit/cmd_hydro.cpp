@@ -13,7 +13,8 @@
 #include "common.hpp"
 #include "glidekit/study/reports.hpp"
 
-namespace glidekit::cli {
+// A namespace per command file: the unity build compiles several of them as one translation unit.
+namespace glidekit::cli::cmd_hydro {
 namespace {
 
 using nlohmann::json;
@@ -122,4 +123,4 @@ const bool registered = register_command(
      }});
 
 }  // namespace
-}  // namespace glidekit::cli
+}  // namespace glidekit::cli::cmd_hydro

@@ -12,7 +12,8 @@
 #include "common.hpp"
 #include "glidekit/study/paper.hpp"
 
-namespace glidekit::cli {
+// A namespace per command file: the unity build compiles several of them as one translation unit.
+namespace glidekit::cli::cmd_paper {
 namespace {
 
 struct Options {
@@ -64,4 +65,4 @@ const bool registered = register_command(
      }});
 
 }  // namespace
-}  // namespace glidekit::cli
+}  // namespace glidekit::cli::cmd_paper

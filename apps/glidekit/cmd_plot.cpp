@@ -23,7 +23,8 @@
 #include "command.hpp"
 #include "glidekit/core/error.hpp"
 
-namespace glidekit::cli {
+// A namespace per command file: the unity build compiles several of them as one translation unit.
+namespace glidekit::cli::cmd_plot {
 namespace {
 
 namespace fs = std::filesystem;
@@ -116,4 +117,4 @@ const bool registered = register_command(
      }});
 
 }  // namespace
-}  // namespace glidekit::cli
+}  // namespace glidekit::cli::cmd_plot

@@ -18,7 +18,8 @@
 #include "glidekit/core/types.hpp"
 #include "glidekit/study/propulsion.hpp"
 
-namespace glidekit::cli {
+// A namespace per command file: the unity build compiles several of them as one translation unit.
+namespace glidekit::cli::cmd_propulsion {
 namespace {
 
 struct Options {
@@ -115,4 +116,4 @@ const bool registered = register_command(
      }});
 
 }  // namespace
-}  // namespace glidekit::cli
+}  // namespace glidekit::cli::cmd_propulsion

@@ -26,7 +26,8 @@
 #include "glidekit/ocean/seawater.hpp"
 #include "glidekit/ocean/validity.hpp"
 
-namespace glidekit::cli {
+// A namespace per command file: the unity build compiles several of them as one translation unit.
+namespace glidekit::cli::cmd_seawater {
 namespace {
 
 struct Options {
@@ -232,4 +233,4 @@ const bool registered = register_command(
      }});
 
 }  // namespace
-}  // namespace glidekit::cli
+}  // namespace glidekit::cli::cmd_seawater

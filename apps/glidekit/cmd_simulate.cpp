@@ -22,7 +22,8 @@
 #include "glidekit/sim/simulator.hpp"
 #include "glidekit/study/evaluate.hpp"
 
-namespace glidekit::cli {
+// A namespace per command file: the unity build compiles several of them as one translation unit.
+namespace glidekit::cli::cmd_simulate {
 namespace {
 
 struct Options {
@@ -122,4 +123,4 @@ const bool registered = register_command(
      }});
 
 }  // namespace
-}  // namespace glidekit::cli
+}  // namespace glidekit::cli::cmd_simulate

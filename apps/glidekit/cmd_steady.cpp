@@ -27,7 +27,8 @@
 #include "common.hpp"
 #include "glidekit/study/reports.hpp"
 
-namespace glidekit::cli {
+// A namespace per command file: the unity build compiles several of them as one translation unit.
+namespace glidekit::cli::cmd_steady {
 namespace {
 
 using nlohmann::json;
@@ -170,4 +171,4 @@ const bool registered = register_command(
      }});
 
 }  // namespace
-}  // namespace glidekit::cli
+}  // namespace glidekit::cli::cmd_steady

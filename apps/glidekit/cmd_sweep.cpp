@@ -13,7 +13,8 @@
 #include "glidekit/study/evaluate.hpp"
 #include "glidekit/study/sweep.hpp"
 
-namespace glidekit::cli {
+// A namespace per command file: the unity build compiles several of them as one translation unit.
+namespace glidekit::cli::cmd_sweep {
 namespace {
 
 struct Options {
@@ -130,4 +131,4 @@ const bool registered = register_command(
      }});
 
 }  // namespace
-}  // namespace glidekit::cli
+}  // namespace glidekit::cli::cmd_sweep

@@ -15,7 +15,7 @@
 namespace glidekit::analysis {
 namespace {
 
-constexpr double kRho = 1025.0;
+constexpr double kRhoKgM3 = 1025.0;
 
 // A Slocum-like vehicle (Leonard & Graver 2001's, as in test_steady_glide.cpp) with a hull
 // that compresses and expands like a Seaglider's (glider-facts.md: 4.1e-6 /dbar, 7.05e-5 /degC).
@@ -27,7 +27,7 @@ vehicle::Vehicle test_vehicle() {
   v.moving_mass.x_min_m = -0.2;
   v.moving_mass.x_max_m = 0.2;
   v.moving_mass.z_m = 0.05;
-  v.displaced_volume_m3 = 50.0 / kRho;
+  v.displaced_volume_m3 = 50.0 / kRhoKgM3;
   v.buoyancy_engine.range_m3 = 1e-3;
   v.hull_compressibility_per_dbar = 4.1e-6;
   v.thermal_expansion_per_c = 7.05e-5;
@@ -41,7 +41,7 @@ std::shared_ptr<const hydro::HydroModel> test_hydro() {
   p.K_Omega = Vector3(-50, -50, -50);
   p.added_mass_kg = Vector3(5, 60, 70);
   p.added_inertia_kg_m2 = Vector3(4, 12, 11);
-  p.rho_ref_kg_m3 = kRho;
+  p.rho_ref_kg_m3 = kRhoKgM3;
   return std::make_shared<hydro::LiftDragModel>(p);
 }
 

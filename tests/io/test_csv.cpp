@@ -14,7 +14,7 @@ namespace {
 
 const std::string kBom = "\xEF\xBB\xBF";
 
-std::string error_of(const std::string& text) {
+std::string csv_error_of(const std::string& text) {
   try {
     CsvLines c(text, "t.csv");
     while (c.next()) {
@@ -45,9 +45,9 @@ TEST(Csv, QuotedFieldsHoldCommasAndDoubledQuotes) {
 }
 
 TEST(Csv, QuotingErrorsNameLineAndColumn) {
-  EXPECT_EQ(error_of("a,\"open\n"),
+  EXPECT_EQ(csv_error_of("a,\"open\n"),
             "t.csv:1:3: unterminated quoted field (a quoted field must close on its line)");
-  EXPECT_EQ(error_of("a\n\"x\"y,2\n"),
+  EXPECT_EQ(csv_error_of("a\n\"x\"y,2\n"),
             "t.csv:2:4: expected a comma after the closing quote, "
             "found 'y'");
 }

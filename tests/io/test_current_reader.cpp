@@ -26,7 +26,7 @@ namespace fs = std::filesystem;
 using ocean::GriddedCurrent;
 using ocean::LocalOrigin;
 
-const fs::path kData = fs::path(GLIDEKIT_TEST_DATA_DIR) / "currents";
+const fs::path kCurrents = fs::path(GLIDEKIT_TEST_DATA_DIR) / "currents";
 
 // A fresh directory for this test binary's NetCDF files, removed at exit.
 struct TempDir {
@@ -52,7 +52,7 @@ fs::path make_nc(const std::string& name, const std::string& kind = "classic") {
     return out;
   }
   const std::string cmd = "ncgen -k " + kind + " -o '" + out.string() + "' '" +
-                          (kData / (name + ".cdl")).string() + "'";
+                          (kCurrents / (name + ".cdl")).string() + "'";
   EXPECT_EQ(std::system(cmd.c_str()), 0) << "failed: " << cmd;
   EXPECT_TRUE(fs::exists(out)) << "ncgen wrote no " << out;
   return out;
@@ -127,7 +127,7 @@ TEST(CurrentReader, UniformErrors) {
 }
 
 TEST(CurrentReader, ProfileFromCsvAndInline) {
-  const std::string yaml = "type: profile\nfile: " + (kData / "profile.csv").string() + "\n";
+  const std::string yaml = "type: profile\nfile: " + (kCurrents / "profile.csv").string() + "\n";
   const auto f = current_from(yaml);
   const Vector3 v = f->velocity_ned(Vector3(0, 0, 25.0), 0.0);
   EXPECT_NEAR(v.x(), 0.0, 1e-15);
@@ -144,11 +144,11 @@ TEST(CurrentReader, ProfileFromCsvAndInline) {
 
 TEST(CurrentReader, ProfileErrors) {
   const std::string bad =
-      error_of("type: profile\nfile: " + (kData / "profile_bad.csv").string() + "\n");
+      error_of("type: profile\nfile: " + (kCurrents / "profile_bad.csv").string() + "\n");
   EXPECT_TRUE(contains(bad, "profile_bad.csv:3: column 'east_m_s'")) << bad;
   EXPECT_TRUE(contains(bad, "'fast'")) << bad;
   const std::string both =
-      error_of("type: profile\nfile: " + (kData / "profile.csv").string() + "\ndepth_m: [0]\n");
+      error_of("type: profile\nfile: " + (kCurrents / "profile.csv").string() + "\ndepth_m: [0]\n");
   EXPECT_TRUE(contains(both, "not both")) << both;
   const std::string missing = error_of("type: profile\nfile: no-such.csv\n");
   EXPECT_TRUE(contains(missing, "ocean.current.file")) << missing;
@@ -403,7 +403,7 @@ TEST(CurrentReader, TruncatedAndForeignFiles) {
       }
     }
   }
-  const std::string csv = netcdf_error(kData / "profile.csv");
+  const std::string csv = netcdf_error(kCurrents / "profile.csv");
   EXPECT_TRUE(contains(csv, "profile.csv: cannot open as NetCDF")) << csv;
 }
 

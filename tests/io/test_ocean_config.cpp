@@ -16,7 +16,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path kData = GLIDEKIT_TEST_DATA_DIR;
+const fs::path kTestData = GLIDEKIT_TEST_DATA_DIR;
 
 ocean::Ocean ocean_of(const std::string& yaml) {
   const RunTree run = load_run_text(yaml, "test.yaml");
@@ -26,7 +26,7 @@ ocean::Ocean ocean_of(const std::string& yaml) {
   return o;
 }
 
-std::string error_of(const std::string& yaml) {
+std::string ocean_error_of(const std::string& yaml) {
   try {
     ocean_of(yaml);
   } catch (const InputError& e) {
@@ -35,7 +35,7 @@ std::string error_of(const std::string& yaml) {
   return "(no InputError)";
 }
 
-bool has(const std::string& s, const std::string& part) {
+bool has_part(const std::string& s, const std::string& part) {
   return s.find(part) != std::string::npos;
 }
 
@@ -97,9 +97,9 @@ TEST(OceanConfig, OverridesAndInlineUniform) {
 
 TEST(OceanConfig, FilesRelativeToTheYamlAndTheirPosition) {
   const fs::path dir = scratch_dir();
-  fs::copy_file(kData / "argo" / "D5901602_157.nc", dir / "float.nc",
+  fs::copy_file(kTestData / "argo" / "D5901602_157.nc", dir / "float.nc",
                 fs::copy_options::overwrite_existing);
-  fs::copy_file(kData / "ctd" / "19plus_V2_CTD-processing_example.cnv", dir / "cast.cnv",
+  fs::copy_file(kTestData / "ctd" / "19plus_V2_CTD-processing_example.cnv", dir / "cast.cnv",
                 fs::copy_options::overwrite_existing);
   std::ofstream(dir / "argo.yaml") << "ocean:\n  profile: {file: float.nc, profile_index: 0}\n";
   std::ofstream(dir / "cnv.yaml")
@@ -123,8 +123,8 @@ TEST(OceanConfig, FilesRelativeToTheYamlAndTheirPosition) {
     run.check_unknown();
     EXPECT_DOUBLE_EQ(o.origin().latitude_deg, 45.0);
     EXPECT_EQ(o.profile().options().interpolation, ocean::Interpolation::monotone_cubic);
-    EXPECT_TRUE(has(o.profile().note(), "up cast")) << o.profile().note();
-    EXPECT_TRUE(has(o.profile().note(), "of 2 m")) << o.profile().note();
+    EXPECT_TRUE(has_part(o.profile().note(), "up cast")) << o.profile().note();
+    EXPECT_TRUE(has_part(o.profile().note(), "of 2 m")) << o.profile().note();
   }
 }
 
@@ -138,54 +138,56 @@ TEST(OceanConfig, CurrentSectionIsPassedToTheCurrentReader) {
   EXPECT_NEAR(v.x(), 0.2, 1e-12);  // north
   EXPECT_NEAR(v.y(), 0.1, 1e-12);  // east
   EXPECT_NEAR(v.z(), 0.0, 1e-12);
-  const std::string e = error_of(
+  const std::string e = ocean_error_of(
       "ocean: {builtin: east-sea-summer, current: {type: uniform, east_m_s: 0.1, nort_m_s: 0}}\n");
-  EXPECT_TRUE(has(e, "nort_m_s")) << e;
+  EXPECT_TRUE(has_part(e, "nort_m_s")) << e;
 }
 
 TEST(OceanConfig, ErrorsPointAtTheKey) {
-  std::string e = error_of("ocean: {builtin: east-sea-summer, latitude: 37}\n");
-  EXPECT_TRUE(has(e, "latitude")) << e;
-  EXPECT_TRUE(has(e, "latitude_deg")) << e;  // did you mean
-  e = error_of("ocean: {latitude_deg: 1, longitude_deg: 2, profile: {builtin: east-sea-sumer}}\n");
-  EXPECT_TRUE(has(e, "test.yaml:1")) << e;
-  EXPECT_TRUE(has(e, "east-sea-summer")) << e;
-  e = error_of(
+  std::string e = ocean_error_of("ocean: {builtin: east-sea-summer, latitude: 37}\n");
+  EXPECT_TRUE(has_part(e, "latitude")) << e;
+  EXPECT_TRUE(has_part(e, "latitude_deg")) << e;  // did you mean
+  e = ocean_error_of(
+      "ocean: {latitude_deg: 1, longitude_deg: 2, profile: {builtin: east-sea-sumer}}\n");
+  EXPECT_TRUE(has_part(e, "test.yaml:1")) << e;
+  EXPECT_TRUE(has_part(e, "east-sea-summer")) << e;
+  e = ocean_error_of(
       "ocean: {latitude_deg: 1, longitude_deg: 2, profile: {builtin: uniform, uniform: "
       "{temperature_c: 1, salinity_psu: 2}}}\n");
-  EXPECT_TRUE(has(e, "exactly one of builtin")) << e;
-  e = error_of(
+  EXPECT_TRUE(has_part(e, "exactly one of builtin")) << e;
+  e = ocean_error_of(
       "ocean: {latitude_deg: 1, longitude_deg: 2, profile: {builtin: uniform, bin_m: 1}}\n");
-  EXPECT_TRUE(has(e, "bin_m")) << e;
-  e = error_of(
+  EXPECT_TRUE(has_part(e, "bin_m")) << e;
+  e = ocean_error_of(
       "ocean: {latitude_deg: 1, longitude_deg: 2, profile: {builtin: uniform, interpolation: "
       "cubic}}\n");
-  EXPECT_TRUE(has(e, "monotone-cubic")) << e;
-  e = error_of(
+  EXPECT_TRUE(has_part(e, "monotone-cubic")) << e;
+  e = ocean_error_of(
       "ocean: {eos: teos, latitude_deg: 1, longitude_deg: 2, profile: {builtin: uniform}}\n");
-  EXPECT_TRUE(has(e, "ocean.eos")) << e;
-  e = error_of(
+  EXPECT_TRUE(has_part(e, "ocean.eos")) << e;
+  e = ocean_error_of(
       "ocean: {longitude_deg: 2, profile: {uniform: {temperature_c: 1, salinity_psu: 2}}}\n");
-  EXPECT_TRUE(has(e, "ocean.latitude_deg")) << e;
-  EXPECT_TRUE(has(e, "required")) << e;
-  e = error_of(
+  EXPECT_TRUE(has_part(e, "ocean.latitude_deg")) << e;
+  EXPECT_TRUE(has_part(e, "required")) << e;
+  e = ocean_error_of(
       "ocean: {latitude_deg: 1, longitude_deg: 2, profile: {uniform: {temperature_c: 50, "
       "salinity_psu: 2}}}\n");
-  EXPECT_TRUE(has(e, "ocean.profile.uniform.temperature_c")) << e;
-  e = error_of("ocean: {latitude_deg: 1, longitude_deg: 2, profile: {file: missing.csv}}\n");
-  EXPECT_TRUE(has(e, "file not found")) << e;
-  e = error_of("ocean: {latitude_deg: 1, longitude_deg: 2}\n");
-  EXPECT_TRUE(has(e, "missing required key 'profile'")) << e;
-  e = error_of("ocean: {latitude_deg: 100, longitude_deg: 2, profile: {builtin: uniform}}\n");
-  EXPECT_TRUE(has(e, "ocean.latitude_deg")) << e;
+  EXPECT_TRUE(has_part(e, "ocean.profile.uniform.temperature_c")) << e;
+  e = ocean_error_of("ocean: {latitude_deg: 1, longitude_deg: 2, profile: {file: missing.csv}}\n");
+  EXPECT_TRUE(has_part(e, "file not found")) << e;
+  e = ocean_error_of("ocean: {latitude_deg: 1, longitude_deg: 2}\n");
+  EXPECT_TRUE(has_part(e, "missing required key 'profile'")) << e;
+  e = ocean_error_of("ocean: {latitude_deg: 100, longitude_deg: 2, profile: {builtin: uniform}}\n");
+  EXPECT_TRUE(has_part(e, "ocean.latitude_deg")) << e;
 }
 
 TEST(OceanConfig, CnvBinSizeOfOneLevelIsAnError) {
   // Issue 13 item 16: bin_dbar 1e-300 overflowed the bin index and gave one level.
-  const std::string cnv = (kData / "ctd" / "CTD_with_sigma_e00.cnv").string();
-  const std::string e = error_of("ocean: {profile: {file: '" + cnv + "', bin_dbar: 1e-300}}\n");
-  EXPECT_TRUE(has(e, "ocean.profile.bin_dbar")) << e;
-  EXPECT_TRUE(has(e, "0.01")) << e;
+  const std::string cnv = (kTestData / "ctd" / "CTD_with_sigma_e00.cnv").string();
+  const std::string e =
+      ocean_error_of("ocean: {profile: {file: '" + cnv + "', bin_dbar: 1e-300}}\n");
+  EXPECT_TRUE(has_part(e, "ocean.profile.bin_dbar")) << e;
+  EXPECT_TRUE(has_part(e, "0.01")) << e;
 }
 
 }  // namespace

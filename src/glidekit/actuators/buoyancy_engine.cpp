@@ -25,7 +25,7 @@ constexpr double kNoLoadPowerW = 5.0;         // motor + driver at zero pressure
 constexpr double kReturnStrokeTimeS = 120.0;  // valve return of 2*range at 0 dbar gauge
 constexpr double kAtmosphereDbar = 10.1325;   // internal vacuum: driving head p + 1 atm
 constexpr double kValvePowerW = 4.0;          // small 36 V solenoid valve while open
-constexpr double kSupplyVoltageV = 36.0;      // [Seed]'s test supply
+constexpr double kEngineSupplyV = 36.0;       // [Seed]'s test supply
 constexpr double kTestMaxDbar = 250.0;        // 25 bar, [Seed]'s test range
 constexpr int kTablePoints = 6;               // 0, 5, ..., 25 bar as in [Seed]'s test
 
@@ -63,7 +63,7 @@ BuoyancyEngineParams default_buoyancy_engine(double range_m3) {
     e.return_rate_m3_s = Table1D(p, zero);
   }
   e.valve_power_w = kValvePowerW;
-  e.supply_voltage_v = kSupplyVoltageV;
+  e.supply_voltage_v = kEngineSupplyV;
   return e;
 }
 

@@ -9,7 +9,7 @@ namespace glidekit::actuators {
 namespace {
 // Built-in defaults (docs/actuators-control.md, "Moving mass").
 constexpr double kTravelRateMS = 0.002;  // ball-screw drive: 15 cm full travel in 75 s
-constexpr double kPowerW = 5.0;          // small geared DC motor while moving
+constexpr double kMotorPowerW = 5.0;     // small geared DC motor while moving
 constexpr double kRollRateDegS = 10.0;   // roll of the mass about x
 constexpr double kRollPowerW = 3.0;
 }  // namespace
@@ -23,7 +23,7 @@ MovingMassParams read_moving_mass(cfg::Reader& r, double x_min_m, double x_max_m
   p.max_roll_rad = max_roll_rad;
   // Ranges: a lead screw moves mm/s (1 m/s bounds any); motors of at most a kilowatt.
   p.travel_rate_m_s = r.number_or("travel_rate_m_s", kTravelRateMS, cfg::range_open_low(0, 1));
-  p.power_w = r.number_or("power_w", kPowerW, cfg::range(0, 1000));
+  p.power_w = r.number_or("power_w", kMotorPowerW, cfg::range(0, 1000));
   p.roll_rate_rad_s =
       r.number_or("roll_rate_deg_s", kRollRateDegS, cfg::range_open_low(0, 360)) * kDegToRad;
   p.roll_power_w = r.number_or("roll_power_w", kRollPowerW, cfg::range(0, 1000));

@@ -10,7 +10,7 @@ namespace {
 // Built-in defaults (docs/actuators-control.md, "Rudder").
 constexpr double kMaxAngleDeg = 25.0;  // typical AUV/glider rudder stop
 constexpr double kRateDegS = 20.0;     // small waterproof servo
-constexpr double kPowerW = 0.5;        // servo while moving
+constexpr double kServoPowerW = 0.5;   // servo while moving
 }  // namespace
 
 RudderParams read_rudder(cfg::Reader& r, double max_angle_rad) {
@@ -19,7 +19,7 @@ RudderParams read_rudder(cfg::Reader& r, double max_angle_rad) {
   p.max_angle_rad =
       r.number_or("max_angle_deg", fallback_deg, cfg::range_open_low(0, 90)) * kDegToRad;
   p.rate_rad_s = r.number_or("rate_deg_s", kRateDegS, cfg::range_open_low(0, 360)) * kDegToRad;
-  p.power_w = r.number_or("power_w", kPowerW, cfg::range(0, 1000));
+  p.power_w = r.number_or("power_w", kServoPowerW, cfg::range(0, 1000));
   return p;
 }
 

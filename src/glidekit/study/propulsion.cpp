@@ -21,7 +21,7 @@ namespace glidekit::study {
 
 namespace {
 
-nlohmann::json finite_or_null(double x) {
+nlohmann::json number_or_null(double x) {
   return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
 }
 
@@ -255,7 +255,7 @@ nlohmann::json to_json(const PropulsionPoint& p) {
   j["speed_made_good_kn"] = p.speed_made_good_m_s / kKnot;
   j["headway"] = p.speed_made_good_m_s > 0;
   j["horizontal_speed_through_water_m_s"] = p.horizontal_speed_through_water_m_s;
-  j["energy_per_km_made_good_j"] = finite_or_null(p.energy_per_km_made_good_j);
+  j["energy_per_km_made_good_j"] = number_or_null(p.energy_per_km_made_good_j);
   j["thruster_power_w"] = p.thruster_power_w;
   j["thruster_energy_per_hour_j"] = p.thruster_energy_per_hour_j;
   j["energy_per_hour_j"] = p.energy_per_hour_j;
@@ -275,7 +275,7 @@ nlohmann::json to_json(const PropulsionResult& r) {
          {"current_speed_kn", c.current_speed_m_s / kKnot},
          {"best_thruster_v",
           c.best_thruster_v ? nlohmann::json(*c.best_thruster_v) : nlohmann::json(nullptr)},
-         {"best_energy_per_km_made_good_j", finite_or_null(c.best_energy_per_km_made_good_j)},
+         {"best_energy_per_km_made_good_j", number_or_null(c.best_energy_per_km_made_good_j)},
          {"points", pts}});
   }
   nlohmann::json lim = nullptr;
