@@ -154,7 +154,9 @@ bool heading_step_settles(const LateralModel& lm, const control::HeadingParams& 
                             k3 = f(x + 0.5 * h * k2, delta), k4 = f(x + h * k3, delta);
       const double r1 = lm.c * x;
       x += h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
-      psi += 0.5 * h * (r1 + lm.c * x);
+      const double r2 = lm.c * x;  // a double first: with Boost.Odeint's Eigen algebra in the
+                                   // same TU, scalar + 1x1 product would be an Eigen expression
+      psi += 0.5 * h * (r1 + r2);
       if (!x.allFinite() || std::abs(psi) > 10.0) return false;
     }
     if (t >= 1200.0) worst_late = std::max(worst_late, std::abs(psi));
