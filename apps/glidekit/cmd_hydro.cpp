@@ -14,7 +14,8 @@
 #include "glidekit/ocean/validity.hpp"
 #include "glidekit/study/reports.hpp"
 
-namespace glidekit::cli {
+// A namespace per command file: the unity build compiles several of them as one translation unit.
+namespace glidekit::cli::cmd_hydro {
 namespace {
 
 using nlohmann::json;
@@ -123,4 +124,4 @@ const bool registered = register_command(
      }});
 
 }  // namespace
-}  // namespace glidekit::cli
+}  // namespace glidekit::cli::cmd_hydro
