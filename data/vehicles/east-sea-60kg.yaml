@@ -86,8 +86,9 @@ appendages:
     cd_area_m2: 0.0016
     position_m: [0.40, 0.0, -0.15]
 components:
-  # CHOICE: masses and stations of a plausible internal layout adding to 50 kg fixed (+10 kg
-  # moving battery = 60 kg). Stations are metres aft of the nose tip; z is positive down.
+  # CHOICE: masses and stations of a plausible internal layout adding to 50 kg fixed with the
+  # fixed battery pack (10 kg) and the ballast (2.5 kg) below (+10 kg moving pack = 60 kg).
+  # Stations are metres aft of the nose tip; z is positive down.
   - name: pressure hull, nose and tail fairings
     mass_kg: 19.0
     position_m: [0.75, 0.0, 0.0]
@@ -96,10 +97,6 @@ components:
     mass_kg: 8.0
     position_m: [0.22, 0.0, 0.0]
     box_m: [0.25, 0.18, 0.18]
-  - name: fixed battery (the 10 kg of the 20 kg that does not move)
-    mass_kg: 10.0
-    position_m: [0.50, 0.0, 0.04]
-    box_m: [0.25, 0.16, 0.12]
   - name: moving-mass drive (ball screw, motor)
     mass_kg: 3.0
     position_m: [0.98, 0.0, 0.0]
@@ -118,15 +115,32 @@ components:
   - name: thruster (Tecnadyne Model 300 class)
     mass_kg: 1.5
     position_m: [1.52, 0.0, 0.0]
+battery:
+  # Paper: 400 cells of 3.7 V, 3200 mAh (17 MJ; the text's "3200 mWh" is read as mAh, the only
+  # reading that gives its 17 MJ), "up to 20 kg of battery", of which the 10 kg moving mass is a
+  # lithium-ion pack. CHOICE: 50 g a cell (an 18650 of 3.2 Ah weighs 47-48 g, plus its share of
+  # the pack's frame and wiring), so the 400 cells weigh the paper's 20 kg: 200 in the moving
+  # pack (10 kg), the other 200 in a fixed pack (10 kg) ahead of it, 4 cm below the axis.
+  cells: 400
+  cell_voltage_v: 3.7
+  cell_capacity_ah: 3.2
+  cell_mass_kg: 0.05
+  packs:
+    - name: fixed pack
+      position_m: [0.50, 0.0, 0.04]
+      box_m: [0.25, 0.16, 0.12]
+    - name: moving pack
+      cells: 200
+      moving: true
+ballast:
   # CHOICE: 2.5 kg of trim lead placed where it puts the CG under the CB with the battery at
   # mid-travel (station 0.869 m) and 4 cm below the axis: CG 10 mm below the CB.
-  - name: trim ballast
-    mass_kg: 2.5
-    position_m: [0.869, 0.0, 0.04]
+  # `glidekit trim` sizes and places it for another sea or another design.
+  mass_kg: 2.5
+  position_m: [0.869, 0.0, 0.04]
 moving_mass:
-  # Paper: 10 kg lithium-ion pack, 15 cm total travel. CHOICE: centred at station 0.80 m,
-  # 25 mm below the axis, pitch only (heading by the rudder).
-  mass_kg: 10.0
+  # Paper: 10 kg lithium-ion pack (battery.packs: moving pack), 15 cm total travel. CHOICE:
+  # centred at station 0.80 m, 25 mm below the axis, pitch only (heading by the rudder).
   travel_m: 0.15
   station_m: 0.80
   z_m: 0.025

@@ -7,6 +7,7 @@
 // coordinates (x = station_CB - station) once, here.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -152,6 +153,17 @@ struct Appendage {
   Vector3 r_m = Vector3::Zero();  // body frame
 };
 
+/// A battery made of cells (`vehicle.battery` with `cell_mass_kg` and `packs:`): its cells
+/// weigh, so a change of `cells` moves the mass and the CG as well as the energy. The fixed
+/// packs are mass components (in `components` and the fixed totals); the moving pack, when
+/// there is one, is the moving mass. The energy is read by actuators::read_battery.
+struct BatteryLayout {
+  std::int64_t cells = 0;         // all packs
+  double cell_mass_kg = 0;        // one cell, with its share of the pack's wiring and frame
+  std::int64_t moving_cells = 0;  // in the moving pack (0: none)
+  double mass_kg() const { return static_cast<double>(cells) * cell_mass_kg; }
+};
+
 struct Vehicle {
   std::string name;
   HullProfile hull;
@@ -166,6 +178,10 @@ struct Vehicle {
   std::vector<Appendage> appendages;
 
   std::vector<MassComponent> components;  // fixed masses (the moving mass excluded)
+  /// The trim ballast (`vehicle.ballast`), also one of `components`; the mass and station
+  /// `glidekit trim` sets (analysis/trim.hpp). nullopt: the vehicle names none.
+  std::optional<MassComponent> ballast;
+  std::optional<BatteryLayout> battery;  // cells that weigh; nullopt: energy only (or none)
   double fixed_mass_kg = 0;
   Vector3 r_g_fixed_m = Vector3::Zero();          // CG of the fixed masses
   Matrix3 inertia_fixed_kg_m2 = Matrix3::Zero();  // fixed masses, about the body origin

@@ -181,6 +181,14 @@ Vehicle read_vehicle(cfg::Reader& r) {
   double m_fixed = 0;
   Vector3 first_moment = Vector3::Zero();
   Matrix3 inertia = Matrix3::Zero();
+  const auto add_component = [&](MassComponent mc) {
+    m_fixed += mc.mass_kg;
+    first_moment += mc.mass_kg * mc.r_m;
+    // Parallel-axis theorem (Fossen 2021, eq. 3.37): I_O = I_C + m (|r|^2 I - r r^T).
+    inertia += mc.inertia_kg_m2 + mc.mass_kg * (mc.r_m.squaredNorm() * Matrix3::Identity() -
+                                                mc.r_m * mc.r_m.transpose());
+    v.components.push_back(std::move(mc));
+  };
   std::vector<cfg::Reader> comps = r.list("components");
   for (cfg::Reader& c : comps) {
     MassComponent mc;
@@ -193,12 +201,84 @@ Vehicle read_vehicle(cfg::Reader& r) {
       if (c.has("box_m")) c.fail("inertia_kg_m2", "give either box_m or inertia_kg_m2, not both");
       mc.inertia_kg_m2 = Vector3((*I)[0], (*I)[1], (*I)[2]).asDiagonal();
     }
-    m_fixed += mc.mass_kg;
-    first_moment += mc.mass_kg * mc.r_m;
-    // Parallel-axis theorem (Fossen 2021, eq. 3.37): I_O = I_C + m (|r|^2 I - r r^T).
-    inertia += mc.inertia_kg_m2 + mc.mass_kg * (mc.r_m.squaredNorm() * Matrix3::Identity() -
-                                                mc.r_m * mc.r_m.transpose());
-    v.components.push_back(std::move(mc));
+    add_component(std::move(mc));
+  }
+
+  // --- a battery made of cells (`battery:` with cell_mass_kg and packs): each fixed pack is a
+  // mass component of (cells x cell mass) at its position; the moving pack is the moving mass.
+  // Energy (cells x V x Ah) is read by actuators::read_battery from the same map.
+  double moving_pack_kg = -1;  // < 0: no moving pack
+  if (auto br = r.optional_section("battery"); br && br->has("cell_mass_kg") && !br->has("packs"))
+    br->fail("cell_mass_kg", "cells that weigh need packs: (where the cells are)");
+  if (auto br = r.optional_section("battery"); br && br->has("packs")) {
+    if (br->has("capacity_wh"))
+      br->fail("packs",
+               "packs of cells need the battery given as cells (cells, cell_voltage_v, "
+               "cell_capacity_ah, cell_mass_kg), not capacity_wh");
+    BatteryLayout b;
+    // The same default and range as actuators::read_battery (the [Seed]'s 400 cells).
+    b.cells = br->integer_or("cells", 400, 1, 100000);
+    // A cell: an 18650 weighs 45-50 g, the largest pouch and prismatic cells ~1-2 kg.
+    b.cell_mass_kg = br->number("cell_mass_kg", cfg::range_open_low(0.0, 10.0));
+    std::vector<cfg::Reader> packs = br->list("packs");
+    std::int64_t counted = 0;
+    std::optional<std::size_t> rest;  // the one pack without `cells`: what the others leave
+    std::vector<std::int64_t> counts(packs.size(), 0);
+    for (std::size_t i = 0; i < packs.size(); ++i) {
+      if (packs[i].has("cells")) {
+        counts[i] = packs[i].integer("cells", 0, 100000);
+        counted += counts[i];
+      } else if (rest) {
+        packs[i].fail_here(
+            "only one pack may leave out `cells` (it takes the cells the others "
+            "leave of battery.cells)");
+      } else {
+        rest = i;
+      }
+    }
+    if (rest) {
+      if (counted > b.cells)
+        br->fail("cells", fmt::format("the packs with `cells` hold {} cells, more than "
+                                      "battery.cells ({}), and one pack takes the rest",
+                                      counted, b.cells));
+      counts[*rest] = b.cells - counted;
+    } else if (counted != b.cells) {
+      if (br->has("cells"))
+        br->fail("cells", fmt::format("the packs hold {} cells in all, not battery.cells ({})",
+                                      counted, b.cells));
+      b.cells = counted;  // no total given: the packs' sum
+    }
+    for (std::size_t i = 0; i < packs.size(); ++i) {
+      cfg::Reader& pr = packs[i];
+      const std::string name = pr.string("name");
+      const double mass = static_cast<double>(counts[i]) * b.cell_mass_kg;
+      if (pr.boolean_or("moving", false)) {
+        if (moving_pack_kg >= 0) pr.fail("moving", "only one pack can be the moving pack");
+        if (!r.has("moving_mass"))
+          pr.fail("moving", "a moving pack needs a moving_mass: section (its travel)");
+        moving_pack_kg = mass;
+        b.moving_cells = counts[i];
+        continue;
+      }
+      MassComponent mc;
+      mc.name = "battery: " + name;
+      mc.mass_kg = mass;
+      mc.r_m = read_position(pr, "a battery pack", v.origin_station_m, std::nullopt);
+      if (auto box = pr.optional_numbers("box_m", kLength0, 3))
+        mc.inertia_kg_m2 = box_inertia(mc.mass_kg, Vector3((*box)[0], (*box)[1], (*box)[2]));
+      add_component(std::move(mc));
+    }
+    v.battery = b;
+  }
+
+  // --- the trim ballast (`ballast:`): a fixed mass `glidekit trim` sizes and places.
+  if (auto bl = r.optional_section("ballast")) {
+    MassComponent mc;
+    mc.name = bl->string_or("name", "trim ballast");
+    mc.mass_kg = bl->number("mass_kg", kMass);
+    mc.r_m = read_position(*bl, "the ballast", v.origin_station_m, std::nullopt);
+    v.ballast = mc;
+    add_component(std::move(mc));
   }
   v.fixed_mass_kg = m_fixed;
   v.r_g_fixed_m = m_fixed > 0 ? Vector3(first_moment / m_fixed) : Vector3::Zero();
@@ -207,7 +287,16 @@ Vehicle read_vehicle(cfg::Reader& r) {
   // --- moving mass.
   if (auto mr = r.optional_section("moving_mass")) {
     MovingMass& mm = v.moving_mass;
-    mm.mass_kg = mr->number("mass_kg", kMass);
+    if (moving_pack_kg >= 0) {
+      if (mr->has("mass_kg"))
+        mr->fail(
+            "mass_kg",
+            "the battery's moving pack is the moving mass (its cells times "
+            "battery.cell_mass_kg); give either moving_mass.mass_kg or a moving pack, not both");
+      mm.mass_kg = moving_pack_kg;
+    } else {
+      mm.mass_kg = mr->number("mass_kg", kMass);
+    }
     double s_min = 0, s_max = 0;
     if (mr->has("travel_m")) {
       const double travel = mr->number("travel_m", kLength0);
