@@ -27,6 +27,14 @@ find_package(netCDF REQUIRED)
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(GeographicLib REQUIRED)
 find_package(Ceres REQUIRED)                # glidekit calibrate (calibration/)
+find_package(NLopt CONFIG REQUIRED)         # glidekit optimize (study/optimize.cpp)
+# Debian ships two configs (libnlopt-dev: NLopt::nlopt, libnlopt-cxx-dev: NLopt::nlopt_cxx, the
+# same C API plus nlopt.hpp); either serves.
+if(TARGET NLopt::nlopt)
+  set(GLIDEKIT_NLOPT NLopt::nlopt)
+else()
+  set(GLIDEKIT_NLOPT NLopt::nlopt_cxx)
+endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(GLIDEKIT_WERROR)

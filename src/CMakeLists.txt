@@ -26,7 +26,8 @@ target_compile_definitions(glidekit_io PRIVATE
 
 glidekit_module(study     DEPS glidekit::core glidekit::vehicle glidekit::hydro glidekit::ocean
                                glidekit::actuators glidekit::analysis glidekit::sim
-                               glidekit::calibration glidekit::io nlohmann_json::nlohmann_json)
+                               glidekit::calibration glidekit::io nlohmann_json::nlohmann_json
+                               ${GLIDEKIT_NLOPT})  # glidekit optimize
 
 # libglidekit: everything, for the CLI and the Python module.
 add_library(glidekit_lib INTERFACE)

@@ -29,6 +29,7 @@ KNOT_M_S = 1852.0 / 3600.0  # 1 kn in m/s
 
 __all__ = [
     "read_csv",
+    "plot_pareto",
     "read_json",
     "plot_speed",
     "plot_position",
@@ -677,6 +678,38 @@ def plot_calibration(fit: Mapping[str, Any], path: str | os.PathLike | None = No
     return _finish(fig, path)
 
 
+def plot_pareto(table: Mapping[str, Any], path: str | os.PathLike | None = None,
+                optimum: Mapping[str, Any] | None = None):
+    """`glidekit optimize --out DIR`'s pareto-NAME.csv: every feasible sample of the design box
+    (grey) and its non-dominated subset (the front, joined in order of the first objective);
+    the optimum (optimum.json's steady figures) marked when it has both objectives."""
+    names = list(table.keys())
+    i = names.index("on_front")
+    xk, yk = names[i - 2], names[i - 1]
+    x, y = np.asarray(table[xk], float), np.asarray(table[yk], float)
+    front = np.asarray(table["on_front"], float) > 0.5
+    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+    ax.scatter(x[~front], y[~front], s=10, color="0.7", label="feasible designs")
+    order = np.argsort(x[front])
+    ax.plot(x[front][order], y[front][order], "o-", color="C0", ms=4, label="Pareto front")
+    if optimum is not None:
+        st = optimum.get("steady", {})
+        if xk in st and yk in st and "current_speed_kn" in table:
+            cur = float(np.asarray(table["current_speed_kn"], float)[0])
+            if abs(cur - float(st.get("current_speed_kn", cur))) < 1e-9:
+                ax.plot([st[xk]], [st[yk]], "*", color="C3", ms=12, label="optimum")
+    cur = table.get("current_speed_kn")
+    title = "Pareto front"
+    if cur is not None and len(cur) and float(np.asarray(cur, float)[0]) > 0:
+        title += f" (head current {float(np.asarray(cur, float)[0]):.2g} kn)"
+    ax.set_title(title)
+    ax.set_xlabel(_label(xk))
+    ax.set_ylabel(_label(yk))
+    ax.legend(loc="best")
+    ax.grid(alpha=0.3)
+    return _finish(fig, path)
+
+
 _SERIES_NAMES = ("timeseries.csv", "time_series.csv", "time-series.csv")
 
 
@@ -817,6 +850,11 @@ def plot_run_dir(folder: str | os.PathLike, log=print, depth: int = 2) -> list[P
         doc = load(p, read_json)
         if doc:
             draw(f"{p.stem}.png", plot_propulsion, doc)
+    optimum = load(d / "optimum.json", read_json) if (d / "optimum.json").is_file() else None
+    for p in sorted(d.glob("pareto-*.csv")):  # glidekit optimize --out
+        table = load(p, read_csv)
+        if table:
+            draw(f"{p.stem}.png", plot_pareto, table, optimum=optimum)
     if (d / "fit.csv").is_file():  # glidekit calibrate --out
         fit = load(d / "fit.csv", read_csv)
         if fit:
@@ -842,7 +880,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         print("usage: python3 -m glidekit.plot RUN_DIR\n\n"
               "Draws every figure the folder's results support (time_series.csv, ocean.json,\n"
               "*ocean*.csv, *steady*.json, *steady*.csv, *sweep*.csv, *propulsion*.json,\n"
-              "fit.csv) as\n"
+              "fit.csv, pareto-*.csv) as\n"
               "PNGs into the folder.",
               file=sys.stderr if len(args) != 1 else sys.stdout)
         return 0 if args and args[0] in ("-h", "--help") else 2

@@ -118,8 +118,8 @@ TEST(CliConfigInput, TrimTheEngineCannotFlyEndsBeforeFlying) {
     const char* reason;
   } cases[] = {{"3.5", "too heavy to climb"}, {"1.5", "too light to dive"}};
   for (const auto& c : cases) {
-    const CliResult r = run_glidekit(
-        std::string("simulate --json --set 'vehicle.components[9].mass_kg=") + c.mass + "'");
+    const CliResult r =
+        run_glidekit(std::string("simulate --json --set 'vehicle.ballast.mass_kg=") + c.mass + "'");
     EXPECT_EQ(r.exit_code, 1) << c.mass << "\n" << r.err;
     EXPECT_NE(r.err.find(c.reason), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("checked before flying"), std::string::npos) << r.err;
@@ -132,8 +132,8 @@ TEST(CliConfigInput, TrimTheEngineCannotFlyEndsBeforeFlying) {
     EXPECT_TRUE(doc.at("range_km").is_null());  // a failed run has none
   }
   // Half a kilogram within the engine's +-600 g: it flies (one cycle).
-  const CliResult ok = run_glidekit(
-      "simulate --set 'vehicle.components[9].mass_kg=2.8' --set mission.yoyo.cycles=1");
+  const CliResult ok =
+      run_glidekit("simulate --set 'vehicle.ballast.mass_kg=2.8' --set mission.yoyo.cycles=1");
   EXPECT_EQ(ok.exit_code, 0) << ok.err;
 }
 
@@ -141,8 +141,7 @@ TEST(ConfigInputLibrary, AnIntegrationBlowUpEndsTheRunAtTheEnvelope) {
   // The same trim with the pre-flight check cleared: the 6-DOF is driven unstable. The envelope
   // must end the run as a failure with a reason, within glider-like numbers (before: 23 452 m/s,
   // depth -318 m and a finished run with range_km 3.6e294).
-  io::SimRun r =
-      io::read_sim_run(io::load_run(std::nullopt, {"vehicle.components[9].mass_kg=3.5"}));
+  io::SimRun r = io::read_sim_run(io::load_run(std::nullopt, {"vehicle.ballast.mass_kg=3.5"}));
   sim::Data d;
   sim::init(r.model, d);
   ASSERT_TRUE(d.failed);
