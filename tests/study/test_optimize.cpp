@@ -17,7 +17,7 @@
 namespace glidekit::study {
 namespace {
 
-const char* kRun = R"(
+[[maybe_unused]] const char* kRun = R"(
 vehicle: {builtin: east-sea-60kg}
 ocean: {builtin: east-sea-summer}
 mission:
@@ -32,11 +32,11 @@ OptimizeSpec spec_from(const std::string& yaml) {
   return read_optimize_section(r);
 }
 
-io::RunTree base() {
+[[maybe_unused]] io::RunTree base() {
   return io::load_run_text(kRun, "base.yaml");
 }
 
-const char* kPitchOnly = R"(
+[[maybe_unused]] const char* kPitchOnly = R"(
 optimize:
   variables: [{key: mission.yoyo.pitch_deg, min: 15, max: 55}]
   objective: {maximize: horizontal_speed_m_s}
@@ -44,6 +44,9 @@ optimize:
   verify: {enabled: false}
 )";
 
+// The searches evaluate tens of candidates (~0.15 s of CPU each in release): skipped under
+// the sanitizers, where CI's time is short (the section checks below still run).
+#if !defined(__SANITIZE_ADDRESS__)
 TEST(Optimize, PitchOfTheFastestGlideMatchesTheSteadySolver) {
   const OptimizeSpec spec = spec_from(kPitchOnly);
   const OptimizeResult r = optimize(base(), spec, {2, false});
@@ -111,6 +114,8 @@ optimize:
   EXPECT_FALSE(r.verified.ran);
 }
 
+#endif
+
 TEST(Optimize, BadSectionsNameTheKey) {
   const auto message = [](const std::string& yaml) {
     try {
@@ -147,6 +152,7 @@ optimize:
   EXPECT_NE(section.find("optimize.variables[0].key"), std::string::npos) << section;
 }
 
+#if !defined(__SANITIZE_ADDRESS__)
 TEST(Optimize, ParetoFrontIsTheNonDominatedSet) {
   const OptimizeSpec spec = spec_from(R"(
 optimize:
@@ -194,7 +200,6 @@ optimize:
   EXPECT_GE(on, 2u);
 }
 
-#if !defined(__SANITIZE_ADDRESS__)
 TEST(Optimize, TheSixDofVerifiesTheSteadyOptimum) {
   OptimizeSpec spec = spec_from(kPitchOnly);
   spec.verify = true;
