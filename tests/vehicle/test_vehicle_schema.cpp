@@ -20,7 +20,10 @@ Vehicle read_builtin(const std::string& name) {
   const cfg::Node root = testing::yaml_file(path);
   cfg::Reader r(root, "vehicle");
   Vehicle v = read_vehicle(r);
-  r.raw("hydro");  // read by the hydro module
+  r.raw("hydro");                              // read by the hydro module
+  if (auto b = r.optional_section("battery"))  // its energy keys: actuators::read_battery
+    for (const char* k : {"cell_voltage_v", "cell_capacity_ah", "capacity_wh", "usable_fraction"})
+      b->raw(k);
   r.log()->check_unknown(root, "vehicle");
   return v;
 }
