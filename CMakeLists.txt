@@ -27,6 +27,17 @@ find_package(netCDF REQUIRED)
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(GeographicLib REQUIRED)
 find_package(Ceres REQUIRED)                # glidekit calibrate (calibration/)
+# Optional: sweeps and Monte Carlo over MPI ranks (study/distribute.cpp); without it glidekit
+# builds and runs on threads, and refuses to run under an MPI launcher with several ranks.
+option(GLIDEKIT_MPI "Spread sweep and montecarlo cases over MPI ranks when MPI is found" ON)
+if(GLIDEKIT_MPI)
+  find_package(MPI COMPONENTS CXX)
+endif()
+if(MPI_CXX_FOUND)
+  message(STATUS "glidekit: MPI ${MPI_CXX_VERSION} found: sweep and montecarlo run over ranks")
+else()
+  message(STATUS "glidekit: built without MPI (sweep and montecarlo on threads only)")
+endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(GLIDEKIT_WERROR)

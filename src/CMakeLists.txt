@@ -26,7 +26,13 @@ target_compile_definitions(glidekit_io PRIVATE
 
 glidekit_module(study     DEPS glidekit::core glidekit::vehicle glidekit::hydro glidekit::ocean
                                glidekit::actuators glidekit::analysis glidekit::sim
-                               glidekit::calibration glidekit::io nlohmann_json::nlohmann_json)
+                               glidekit::calibration glidekit::io nlohmann_json::nlohmann_json
+                               Boost::headers)  # Boost.Math: the normal's quantile (montecarlo)
+# MPI is the case-distribution layer's alone (study/distribute.cpp includes mpi.h).
+if(MPI_CXX_FOUND)
+  target_link_libraries(glidekit_study PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(glidekit_study PRIVATE GLIDEKIT_HAVE_MPI=1)
+endif()
 
 # libglidekit: everything, for the CLI and the Python module.
 add_library(glidekit_lib INTERFACE)

@@ -107,6 +107,7 @@ const bool registered = register_command(
        sub.add_option("run_dir", o->run_dir,
                       "Results folder (of simulate --out, sweep, paper): time_series.csv, "
                       "ocean.json, *ocean*.csv, *steady*.json, *steady*.csv, *sweep*.csv, "
+                      "*montecarlo*.csv, "
                       "*propulsion*.json")
            ->required();
        sub.footer(

@@ -10,6 +10,7 @@
 #include "common.hpp"
 #include "glidekit/core/error.hpp"
 #include "glidekit/io/output.hpp"
+#include "glidekit/study/distribute.hpp"
 #include "glidekit/study/evaluate.hpp"
 #include "glidekit/study/sweep.hpp"
 
@@ -29,7 +30,25 @@ struct Options {
   double duration_s = 0;
 };
 
+int sweep_on_this_rank(const Options& o);
+
 int sweep(const Options& o) {
+  // Under mpirun/srun with several ranks: one MPI session, rank 0 writes every file.
+  study::parallel::start();
+  if (study::parallel::rank() != 0) {
+    // The other ranks read the same configuration; its errors are rank 0's to report.
+    try {
+      return sweep_on_this_rank(o);
+    } catch (const InputError&) {
+      return 2;
+    } catch (const RunError&) {
+      return 1;
+    }
+  }
+  return sweep_on_this_rank(o);
+}
+
+int sweep_on_this_rank(const Options& o) {
   // The output and its journal must be regular files (or absent): checked before any case runs.
   const std::filesystem::path out = io::checked_output_file(o.out, "--out");
   std::filesystem::path journal = out;
@@ -60,6 +79,7 @@ int sweep(const Options& o) {
                                                  return study::simulation_case(t, ov);
                                                });
   const study::SweepResult r = study::run_sweep(so, eval);
+  if (!r.root) return 0;  // an MPI rank other than 0: rank 0 writes the results
   // Every case rejected as bad input (e.g. a misspelt --vary key): a usage error, not a result.
   if (std::all_of(r.results.begin(), r.results.end(),
                   [](const study::CaseResult& c) { return c.input_error; }))
@@ -108,7 +128,9 @@ const bool registered = register_command(
        sub.add_option("--vary", opts->vary,
                       "KEY=V1,V2,... (repeatable: the cartesian product of all)")
            ->type_name("KEY=VALUES");
-       sub.add_option("--jobs", opts->jobs, "Parallel cases (default: all cores)");
+       sub.add_option("--jobs", opts->jobs,
+                      "Parallel cases (default: all cores; under mpirun, threads of rank 0 "
+                      "beside the other ranks, default 1)");
        add_vehicle_option(sub, opts->vehicle);
        CLI::Option* out =
            sub.add_option("--out", opts->out,

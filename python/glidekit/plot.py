@@ -41,6 +41,7 @@ __all__ = [
     "plot_steady_buoyancy",
     "plot_steady_glide_angle",
     "plot_sweep",
+    "plot_montecarlo",
     "plot_propulsion",
     "plot_calibration",
     "plot_run_dir",
@@ -568,6 +569,72 @@ def plot_sweep(table: Mapping[str, Any], path: str | os.PathLike | None = None,
     return _finish(fig, path)
 
 
+# ---- Monte Carlo --------------------------------------------------------------------------
+
+# The outputs drawn, per evaluator (study::summary_metrics), when present in the table.
+_MONTECARLO_OUTPUTS = ("endurance_days", "range_km", "energy_per_km_j",
+                       "mean_horizontal_speed_m_s", "horizontal_speed_m_s", "glide_angle_deg",
+                       "best_horizontal_speed_m_s")
+
+
+def plot_montecarlo(table: Mapping[str, Any], path: str | os.PathLike | None = None,
+                    summary: Mapping[str, Any] | None = None):
+    """Histograms of a `glidekit montecarlo` table: one panel per numeric input (the columns
+    between `sample` and `feasible`) and per output, over the feasible samples, with the 5, 50
+    and 95 % percentiles of the outputs marked (from `summary`, the .summary.json, when given;
+    else computed as numpy.percentile does, the same definition)."""
+    names = list(table)
+    if not names or names[0] != "sample" or "feasible" not in table:
+        raise ValueError("not a montecarlo table (no sample/feasible columns)")
+    inputs = names[1:names.index("feasible")]
+    ok = np.array([str(v).strip().lower() in ("1", "1.0", "true") for v in table["feasible"]])
+    panels = []
+    for c in inputs:
+        v = table[c]
+        if v.dtype != object:
+            panels.append((c, np.asarray(v, dtype=float), "input", None))
+        else:  # ensemble members: a bar per member
+            panels.append((c, np.asarray(v), "members", None))
+    pct = (summary or {}).get("percentiles", {})
+    for c in _MONTECARLO_OUTPUTS:
+        if c in table and table[c].dtype != object:
+            y = np.asarray(table[c], dtype=float)[ok]
+            y = y[np.isfinite(y)]
+            if y.size:
+                p = pct.get(c, {})
+                marks = [p[k] for k in ("p5", "p50", "p95") if k in p] or list(
+                    np.percentile(y, [5, 50, 95]))
+                panels.append((c, y, "output", marks))
+    if not panels:
+        raise ValueError("nothing to draw in the montecarlo table")
+    n = len(panels)
+    cols = 2 if n > 1 else 1
+    rows = (n + cols - 1) // cols
+    fig, axes = plt.subplots(rows, cols, figsize=(5.0 * cols, 3.0 * rows), squeeze=False)
+    for ax, (c, v, kind, marks) in zip(axes.flat, panels):
+        if kind == "members":
+            labels, counts = np.unique(v, return_counts=True)
+            ax.bar([os.path.basename(str(x)) for x in labels], counts, color="C2")
+            ax.set_ylabel("samples")
+            ax.tick_params(axis="x", labelsize="small", rotation=20)
+        else:
+            v = v[np.isfinite(v)]
+            ax.hist(v, bins=max(5, min(40, int(np.sqrt(v.size)) + 1)),
+                    color="C0" if kind == "input" else "C1", alpha=0.8)
+            for k, m in enumerate(marks or []):
+                ax.axvline(m, color="k", ls="--" if k != 1 else "-", lw=1.0,
+                           label=("5 / 95 %" if k == 0 else "50 %" if k == 1 else None))
+            if marks:
+                ax.legend(loc="best", fontsize="small")
+            ax.set_ylabel("samples")
+        ax.set_xlabel(("input: " if kind != "output" else "") + _label(c))
+        ax.grid(True, alpha=0.3)
+    for ax in list(axes.flat)[n:]:
+        ax.set_visible(False)
+    fig.suptitle(f"Monte Carlo: {len(ok)} samples, {int(ok.sum())} feasible")
+    return _finish(fig, path)
+
+
 # ---- combined propulsion -----------------------------------------------------------------
 
 
@@ -813,6 +880,12 @@ def plot_run_dir(folder: str | os.PathLike, log=print, depth: int = 2) -> list[P
         table = load(p, read_csv)
         if table:
             draw(f"{p.stem}.png", plot_sweep, table)
+    for p in sorted(d.glob("*montecarlo*.csv")):
+        table = load(p, read_csv)
+        sp = p.with_suffix(".summary.json")
+        summary = load(sp, read_json) if sp.is_file() else None
+        if table:
+            draw(f"{p.stem}.png", plot_montecarlo, table, summary=summary)
     for p in sorted(d.glob("*propulsion*.json")):
         doc = load(p, read_json)
         if doc:
@@ -841,7 +914,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     if len(args) != 1 or args[0] in ("-h", "--help"):
         print("usage: python3 -m glidekit.plot RUN_DIR\n\n"
               "Draws every figure the folder's results support (time_series.csv, ocean.json,\n"
-              "*ocean*.csv, *steady*.json, *steady*.csv, *sweep*.csv, *propulsion*.json,\n"
+              "*ocean*.csv, *steady*.json, *steady*.csv, *sweep*.csv, *montecarlo*.csv,\n"
+              "*propulsion*.json, "
               "fit.csv) as\n"
               "PNGs into the folder.",
               file=sys.stderr if len(args) != 1 else sys.stdout)

@@ -284,6 +284,7 @@ const std::vector<std::string>& root_keys() {
     std::vector<std::string> k;
     for (const auto& s : kSections) k.emplace_back(s.name);
     k.emplace_back("sweep");
+    k.emplace_back("montecarlo");
     k.emplace_back("name");
     k.emplace_back("description");
     return k;

@@ -12,12 +12,14 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <sstream>
 #include <thread>
 
 #include "glidekit/core/error.hpp"
 #include "glidekit/io/output.hpp"
+#include "glidekit/study/distribute.hpp"
 
 namespace glidekit::study {
 
@@ -106,8 +108,10 @@ std::vector<SweepCase> expand(const std::vector<SweepAxis>& axes) {
 namespace {
 
 json journal_line(const SweepCase& c, const CaseResult& r) {
-  return json{{"case", c.index},    {"values", c.values},           {"feasible", r.feasible},
-              {"reason", r.reason}, {"input_error", r.input_error}, {"metrics", r.metrics}};
+  json j = parallel::to_json(r);
+  j["case"] = c.index;
+  j["values"] = c.values;
+  return j;
 }
 
 // A config tree as {"a.b[0].c": "text"}: what the journal records of the resolved run.
@@ -274,12 +278,7 @@ std::map<std::size_t, CaseResult> read_journal(const fs::path& p,
           "remove it or run without --resume",
           p.string(), lineno, idx));
     if (done.count(idx)) continue;  // keep the first record of a case
-    CaseResult r;
-    r.feasible = j.at("feasible").get<bool>();
-    r.reason = j.at("reason").get<std::string>();
-    r.metrics = j.at("metrics");
-    r.input_error = j.value("input_error", false);
-    done.emplace(idx, std::move(r));
+    done.emplace(idx, parallel::case_result_from_json(j));
   }
   return done;
 }
@@ -325,81 +324,72 @@ class Journal {
 SweepResult run_sweep(const SweepOptions& opt, const CaseEvaluator& evaluate) {
   SweepResult out;
   out.axes = opt.axes;
-  out.cases = expand(opt.axes);
+  out.cases = opt.cases.empty() ? expand(opt.axes) : opt.cases;
   out.results.resize(out.cases.size());
-  std::vector<bool> have(out.cases.size(), false);
+  out.root = parallel::rank() == 0;
+  const unsigned jobs = opt.jobs               ? opt.jobs
+                        : parallel::size() > 1 ? 1u
+                                               : std::max(1u, std::thread::hardware_concurrency());
 
-  const json header = journal_header(opt);
-  if (opt.resume && fs::exists(opt.journal)) {
-    for (auto& [idx, r] : read_journal(opt.journal, out.cases, header)) {
-      out.results[idx] = std::move(r);
-      have[idx] = true;
-    }
-  }
-  std::vector<std::size_t> pending;
-  for (std::size_t i = 0; i < out.cases.size(); ++i)
-    if (!have[i]) pending.push_back(i);
-
-  Journal journal(opt.journal, opt.resume, header);
-  unsigned jobs = opt.jobs ? opt.jobs : std::max(1u, std::thread::hardware_concurrency());
-  jobs =
-      static_cast<unsigned>(std::min<std::size_t>(jobs, std::max<std::size_t>(1, pending.size())));
-
-  std::atomic<std::size_t> next{0};
-  std::atomic<std::size_t> finished{0};
-  std::mutex progress_mutex;
-  std::exception_ptr failure;
-  std::mutex failure_mutex;
-  const auto t0 = std::chrono::steady_clock::now();
-
-  auto worker = [&] {
-    for (;;) {
-      const std::size_t k = next.fetch_add(1);
-      if (k >= pending.size()) return;
-      const SweepCase& c = out.cases[pending[k]];
-      CaseResult r;
-      try {
-        std::vector<std::string> sets = opt.sets;
-        for (std::size_t a = 0; a < out.axes.size(); ++a)
-          sets.push_back(out.axes[a].key + "=" + c.values[a]);
-        const io::RunTree run = io::load_run(opt.run_file, sets);
-        r = evaluate(run);
-      } catch (const InputError& e) {
-        r = CaseResult{false, e.what(), json::object(), true};
-      } catch (const RunError& e) {
-        r = CaseResult{false, e.what(), json::object(), false};
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(failure_mutex);
-        if (!failure) failure = std::current_exception();
-        return;
-      }
-      try {
-        journal.append(journal_line(c, r));
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(failure_mutex);
-        if (!failure) failure = std::current_exception();
-        return;
-      }
-      out.results[c.index] = std::move(r);
-      const std::size_t n = ++finished;
-      if (opt.progress) {
-        const double el =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        const double rate = el > 0 ? static_cast<double>(n) / el : 0.0;
-        const double left = rate > 0 ? static_cast<double>(pending.size() - n) / rate : 0.0;
-        std::lock_guard<std::mutex> lock(progress_mutex);
-        std::cerr << fmt::format(
-            "sweep: {}/{} cases done ({} from the journal), {:.2f} cases/s, "
-            "{:.0f} s left\n",
-            n + (out.cases.size() - pending.size()), out.cases.size(),
-            out.cases.size() - pending.size(), rate, left);
-      }
+  // One case: its run is the base run with one --set per axis (on any thread or rank).
+  const auto evaluate_case = [&](std::size_t i) {
+    const SweepCase& c = out.cases[i];
+    try {
+      std::vector<std::string> sets = opt.sets;
+      for (std::size_t a = 0; a < out.axes.size(); ++a)
+        sets.push_back(out.axes[a].key + "=" + c.values[a]);
+      const io::RunTree run = io::load_run(opt.run_file, sets);
+      return evaluate(run);
+    } catch (const InputError& e) {
+      return CaseResult{false, e.what(), json::object(), true};
+    } catch (const RunError& e) {
+      return CaseResult{false, e.what(), json::object(), false};
     }
   };
-  std::vector<std::thread> threads;
-  for (unsigned i = 0; i < jobs; ++i) threads.emplace_back(worker);
-  for (auto& t : threads) t.join();
-  if (failure) std::rethrow_exception(failure);
+  if (!out.root) {  // an MPI rank other than 0: evaluate what rank 0 hands out
+    parallel::distribute({}, jobs, evaluate_case, {});
+    return out;
+  }
+
+  std::vector<std::size_t> pending;
+  std::unique_ptr<Journal> journal;
+  try {
+    std::vector<bool> have(out.cases.size(), false);
+    const json header = journal_header(opt);
+    if (opt.resume && fs::exists(opt.journal)) {
+      for (auto& [idx, r] : read_journal(opt.journal, out.cases, header)) {
+        out.results[idx] = std::move(r);
+        have[idx] = true;
+      }
+    }
+    for (std::size_t i = 0; i < out.cases.size(); ++i)
+      if (!have[i]) pending.push_back(i);
+    journal = std::make_unique<Journal>(opt.journal, opt.resume, header);
+  } catch (...) {
+    parallel::distribute({}, jobs, evaluate_case, {});  // release the other ranks, if any
+    throw;
+  }
+
+  std::size_t finished = 0;
+  const std::size_t from_journal = out.cases.size() - pending.size();
+  const auto t0 = std::chrono::steady_clock::now();
+  // On rank 0, one call at a time: journal the case, keep it, say how far the sweep is.
+  const auto done = [&](std::size_t i, CaseResult&& r) {
+    journal->append(journal_line(out.cases[i], r));
+    out.results[i] = std::move(r);
+    const std::size_t n = ++finished;
+    if (opt.progress) {
+      const double el =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double rate = el > 0 ? static_cast<double>(n) / el : 0.0;
+      const double left = rate > 0 ? static_cast<double>(pending.size() - n) / rate : 0.0;
+      std::cerr << fmt::format(
+          "{}: {}/{} cases done ({} from the journal), {:.2f} cases/s, "
+          "{:.0f} s left\n",
+          opt.label, n + from_journal, out.cases.size(), from_journal, rate, left);
+    }
+  };
+  parallel::distribute(pending, jobs, evaluate_case, done);
   out.ran = finished;
   return out;
 }
@@ -424,7 +414,7 @@ std::string cell(const json& v) {
 }
 }  // namespace
 
-std::string to_csv(const SweepResult& r) {
+std::string to_csv(const SweepResult& r, const std::string& index_column) {
   std::vector<std::string> metric_cols;
   std::vector<std::vector<std::pair<std::string, json>>> flat(r.results.size());
   for (std::size_t i = 0; i < r.results.size(); ++i) {
@@ -434,6 +424,7 @@ std::string to_csv(const SweepResult& r) {
         metric_cols.push_back(k);
   }
   std::vector<std::string> cols;
+  if (!index_column.empty()) cols.push_back(index_column);
   for (const auto& a : r.axes) cols.push_back(a.key);
   cols.push_back("feasible");
   cols.push_back("reason");
@@ -441,7 +432,9 @@ std::string to_csv(const SweepResult& r) {
   std::ostringstream s;
   io::CsvWriter w(s, cols);
   for (std::size_t i = 0; i < r.cases.size(); ++i) {
-    std::vector<std::string> cells = r.cases[i].values;
+    std::vector<std::string> cells;
+    if (!index_column.empty()) cells.push_back(std::to_string(r.cases[i].index));
+    cells.insert(cells.end(), r.cases[i].values.begin(), r.cases[i].values.end());
     cells.push_back(r.results[i].feasible ? "true" : "false");
     cells.push_back(r.results[i].reason);
     for (const auto& c : metric_cols) {

@@ -2,13 +2,13 @@
 //
 // (base run, axes) => cases; each case is the base run with one `--set key=value` per axis, so a
 // case is a pure function of its configuration and the cases can run in any order, on any
-// number of threads (or, later, MPI ranks). Each finished case is appended at once to a
-// journal (JSON lines) beside the output, so a sweep killed halfway loses nothing; `resume`
-// reads the journal and runs only the missing cases. The journal's first line records what its
-// results depend on (the resolved base run, the axes, the evaluation settings) with a
-// fingerprint; resuming with another configuration is refused, naming what differs. A line torn
-// by a kill at the end of the journal is cut off before new lines are appended. The final table is
-// written in case order and is byte-identical whatever the thread count.
+// number of threads or MPI ranks (study/distribute.hpp). Each finished case is appended at once to
+// a journal (JSON lines) beside the output, so a sweep killed halfway loses nothing; `resume` reads
+// the journal and runs only the missing cases. The journal's first line records what its results
+// depend on (the resolved base run, the axes, the evaluation settings) with a fingerprint; resuming
+// with another configuration is refused, naming what differs. A line torn by a kill at the end of
+// the journal is cut off before new lines are appended. The final table is written in case order
+// and is byte-identical whatever the thread count.
 #pragma once
 
 #include <filesystem>
@@ -69,6 +69,10 @@ struct SweepOptions {
   /// command-line options that change it, e.g. {"evaluation": "simulate", "--cycles": 3}.
   nlohmann::json settings = nlohmann::json::object();
   bool progress = true;  // progress lines on stderr
+  /// The cases, when not the cartesian product of the axes (Monte Carlo samples: one value per
+  /// axis each, study/montecarlo.hpp); each case's values are checked against the journal's.
+  std::vector<SweepCase> cases;
+  std::string label = "sweep";  // what the progress lines and journal messages call it
 };
 
 struct SweepResult {
@@ -76,15 +80,21 @@ struct SweepResult {
   std::vector<SweepCase> cases;
   std::vector<CaseResult> results;  // in case order
   std::size_t ran = 0;              // cases run now (not taken from the journal)
+  /// False on MPI ranks other than 0, which evaluate cases but hold no results (and write no
+  /// files): their caller writes nothing either.
+  bool root = true;
 };
 
-/// Run every case (missing ones only, with resume) and return all results in case order.
+/// Run every case (missing ones only, with resume) and return all results in case order,
+/// over `jobs` threads and, when parallel::start() found MPI ranks, over the ranks (rank 0
+/// reads and writes the journal; `jobs` 0 means all cores, or 1 per rank under MPI).
 SweepResult run_sweep(const SweepOptions& options, const CaseEvaluator& evaluate);
 
 /// The sweep's table: varied keys, then `feasible`, `reason`, then the metric columns (nested
 /// objects flattened as `a.b`), in the order they first appear in case order (within a case,
-/// JSON key order: alphabetical). Deterministic.
-std::string to_csv(const SweepResult& r);
+/// JSON key order: alphabetical). Deterministic. A non-empty `index_column` adds a first column
+/// of that name holding the case index.
+std::string to_csv(const SweepResult& r, const std::string& index_column = "");
 nlohmann::json to_json(const SweepResult& r);
 
 }  // namespace glidekit::study

@@ -1,0 +1,211 @@
+// glidekit montecarlo: many runs with uncertain inputs drawn from the run's `montecarlo:`
+// section (study/montecarlo.hpp), as cases of a sweep (journal, --resume, threads, MPI ranks).
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "command.hpp"
+#include "common.hpp"
+#include "glidekit/core/error.hpp"
+#include "glidekit/io/output.hpp"
+#include "glidekit/study/distribute.hpp"
+#include "glidekit/study/montecarlo.hpp"
+
+namespace glidekit::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Options {
+  RunOptions run;
+  std::string vehicle;
+  std::uint64_t samples = 0;  // 0: the section's
+  std::int64_t seed = -1;     // -1: the section's
+  std::string evaluator;      // empty: the section's
+  unsigned jobs = 0;
+  std::string out = "montecarlo.csv";
+  bool resume = false;
+  std::int64_t cycles = 0;
+  double duration_s = 0;
+};
+
+std::string describe(const study::MonteCarloInput& in) {
+  using D = study::Distribution;
+  switch (in.distribution) {
+    case D::normal:
+      return fmt::format("normal(mean {}, std {})", in.mean, in.std);
+    case D::uniform:
+      return fmt::format("uniform({}, {})", in.min, in.max);
+    case D::lognormal:
+      return fmt::format("lognormal(median {}, sigma {})", in.median, in.sigma);
+    case D::truncated_normal:
+      return fmt::format("truncated normal(mean {}, std {}, in [{}, {}])", in.mean, in.std, in.min,
+                         in.max);
+    case D::members:
+      return fmt::format("one of {} members", in.members.size());
+  }
+  return "";
+}
+
+std::string number(double x) {
+  return io::format_number(x);
+}
+
+int montecarlo_on_this_rank(const Options& o) {
+  const fs::path out = io::checked_output_file(o.out, "--out");
+  fs::path journal = out;
+  journal += ".journal";
+  io::checked_output_file(journal, "--out (its journal)");
+  fs::path summary_path = out;
+  summary_path.replace_extension(".summary.json");
+  io::checked_output_file(summary_path, "--out (its summary)");
+
+  study::SweepOptions so;
+  if (!o.run.run_file.empty()) so.run_file = o.run.run_file;
+  so.sets = vehicle_sets(o.vehicle);
+  so.sets.insert(so.sets.end(), o.run.sets.begin(), o.run.sets.end());
+
+  // The montecarlo: section of the run (after --set, which may change it too).
+  study::MonteCarloSpec spec;
+  {
+    const io::RunTree base = io::load_run(so.run_file, so.sets);
+    const cfg::Node* node = base.root().find("montecarlo");
+    if (!node)
+      throw InputError(fmt::format(
+          "glidekit montecarlo: {} has no montecarlo: section (montecarlo: {{samples: N, inputs: "
+          "{{KEY: {{distribution: normal, mean: ..., std: ...}}}}}}; docs/montecarlo.md)",
+          so.run_file ? so.run_file->string() : std::string("the default run")));
+    cfg::Reader r(*node, "montecarlo", base.log());
+    spec = study::read_montecarlo_section(r);
+    base.log()->check_unknown(*node, "montecarlo");
+    if (spec.inputs.empty())
+      r.fail("inputs", "expected at least one input KEY: {distribution: ..., ...}");
+  }
+  if (o.samples > 0) spec.samples = o.samples;
+  if (o.seed >= 0) spec.seed = static_cast<std::uint64_t>(o.seed);
+  if (!o.evaluator.empty())
+    spec.evaluator =
+        o.evaluator == "steady" ? study::Evaluator::steady : study::Evaluator::simulate;
+
+  so.axes = study::input_axes(spec);
+  so.cases = study::draw_cases(spec);
+  so.jobs = o.jobs;
+  so.journal = journal;
+  so.resume = o.resume;
+  so.progress = true;
+  so.label = "montecarlo";
+  io::SimOverrides ov;
+  if (o.cycles > 0) ov.cycles = o.cycles;
+  if (o.duration_s > 0) ov.duration_s = o.duration_s;
+  study::check_inputs(spec, so.run_file, so.sets, ov);
+  const bool steady = spec.evaluator == study::Evaluator::steady;
+  // What the samples depend on besides the run (which holds the montecarlo: section): the
+  // command-line overrides; recorded in the journal and compared on --resume.
+  so.settings = {
+      {"glidekit", GLIDEKIT_VERSION},
+      {"evaluation", steady ? "steady" : "simulate"},
+      {"samples", spec.samples},
+      {"seed", spec.seed},
+      {"--cycles", ov.cycles ? nlohmann::json(*ov.cycles) : nlohmann::json()},
+      {"--duration-s", ov.duration_s ? nlohmann::json(*ov.duration_s) : nlohmann::json()}};
+  const study::SweepResult r =
+      study::run_sweep(so, study::montecarlo_evaluator(spec.evaluator, ov));
+  if (!r.root) return 0;  // an MPI rank other than 0: rank 0 writes the results
+  if (std::all_of(r.results.begin(), r.results.end(),
+                  [](const study::CaseResult& c) { return c.input_error; }))
+    throw InputError(fmt::format("glidekit montecarlo: every sample was rejected; the first: {}",
+                                 r.results.front().reason));
+
+  const std::string csv = study::montecarlo_csv(r);
+  nlohmann::json summary = study::summarize(r, spec.evaluator);
+  nlohmann::json inputs = nlohmann::json::array();
+  for (const auto& in : spec.inputs)
+    inputs.push_back({{"key", in.key}, {"distribution", describe(in)}});
+  summary["seed"] = spec.seed;
+  summary["evaluator"] = steady ? "steady" : "simulate";
+  summary["inputs"] = inputs;
+  summary["output"] = o.out;
+  io::write_text_atomic(out, csv);
+  io::write_text_atomic(summary_path, summary.dump(2) + "\n");
+  if (o.run.json) {
+    nlohmann::json doc = summary;
+    doc["summary_file"] = summary_path.string();
+    doc["rows"] = study::to_json(r).at("rows");
+    print_json(doc);
+    return 0;
+  }
+  const std::size_t feasible = summary.at("feasible").get<std::size_t>();
+  std::cout << fmt::format(
+      "glidekit montecarlo: {} samples (seed {}, {} evaluator; {} run now), {} feasible "
+      "({:.1f} %); wrote {} and {}\n",
+      r.cases.size(), spec.seed, steady ? "steady" : "simulate", r.ran, feasible,
+      100.0 * summary.at("feasible_fraction").get<double>(), o.out, summary_path.string());
+  for (const auto& in : spec.inputs)
+    std::cout << fmt::format("  input {} ~ {}\n", in.key, describe(in));
+  std::cout << fmt::format("  {:<46} {:>14} {:>14} {:>14} {:>6}\n", "over the feasible samples",
+                           "5 %", "50 %", "95 %", "n");
+  for (const auto& [metric, label] : study::summary_metrics(spec.evaluator)) {
+    const nlohmann::json& p = summary.at("percentiles").at(metric);
+    if (p.at("n").get<std::size_t>() == 0) {
+      std::cout << fmt::format("  {:<46} {:>14} {:>14} {:>14} {:>6}\n", label, "-", "-", "-", 0);
+      continue;
+    }
+    std::cout << fmt::format("  {:<46} {:>14} {:>14} {:>14} {:>6}\n", label,
+                             number(p.at("p5").get<double>()), number(p.at("p50").get<double>()),
+                             number(p.at("p95").get<double>()), p.at("n").get<std::size_t>());
+  }
+  return 0;
+}
+
+int montecarlo(const Options& o) {
+  study::parallel::start();
+  if (study::parallel::rank() != 0) {
+    try {
+      return montecarlo_on_this_rank(o);
+    } catch (const InputError&) {
+      return 2;  // the same configuration error is rank 0's to report
+    } catch (const RunError&) {
+      return 1;
+    }
+  }
+  return montecarlo_on_this_rank(o);
+}
+
+const bool registered = register_command(
+    {"montecarlo", "Many runs with uncertain inputs drawn from distributions (Monte Carlo)", 61,
+     [](CLI::App& sub) -> Action {
+       auto opts = std::make_shared<Options>();
+       add_run_options(sub, opts->run);
+       sub.add_option("--samples", opts->samples, "Samples (default: montecarlo.samples)")
+           ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{10'000'000}));
+       sub.add_option("--seed", opts->seed, "Seed of the draws (default: montecarlo.seed)")
+           ->check(CLI::Range(std::int64_t{0}, std::int64_t{9'007'199'254'740'991}));
+       sub.add_option("--evaluator", opts->evaluator,
+                      "steady (steady glides, fast) or simulate (6-DOF flights) (default: "
+                      "montecarlo.evaluator)")
+           ->check(CLI::IsMember({"steady", "simulate"}));
+       sub.add_option("--jobs", opts->jobs,
+                      "Parallel samples (default: all cores; under mpirun, threads of rank 0 "
+                      "beside the other ranks, default 1)");
+       add_vehicle_option(sub, opts->vehicle);
+       sub.add_option("--out", opts->out,
+                      "Per-sample CSV (a .journal beside it records progress, a .summary.json "
+                      "the percentiles)")
+           ->capture_default_str();
+       sub.add_flag("--resume", opts->resume, "Run only the samples missing from the journal");
+       auto* c = sub.add_option("--cycles", opts->cycles, "Yo-yo cycles per simulated sample")
+                     ->check(cycles_range());
+       auto* t = sub.add_option("--duration-s", opts->duration_s, "Simulated time per sample, s")
+                     ->check(positive_finite("seconds"));
+       c->excludes(t);
+       sub.footer(
+           "Each sample sets every input key of the run's montecarlo: section to a value drawn "
+           "from its distribution; the draws depend only on (seed, sample, input), so the table "
+           "is the same whatever --jobs or MPI ranks (docs/montecarlo.md).");
+       return [opts] { return montecarlo(*opts); };
+     }});
+
+}  // namespace
+}  // namespace glidekit::cli
