@@ -35,6 +35,23 @@ if(NOT GLIDEKIT_SANITIZE)
   set_tests_properties(docs.user_guide_is_the_current_output PROPERTIES TIMEOUT 600)
 endif()
 
+# Sweeps and Monte Carlo over 2 MPI ranks (mpirun) give the bytes of --jobs 1, and --resume works
+# under mpirun (tests/mpi_check.cmake). Only when the build found MPI. Under the sanitizers it
+# runs with LeakSanitizer off: Open MPI's MPI_Init/MPI_Finalize leak by design (checked: a
+# program that only calls them is reported), which is not glidekit's to fix.
+if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
+  add_test(NAME mpi.two_ranks_identical_to_one_job
+           COMMAND ${CMAKE_COMMAND} -DGLIDEKIT=$<TARGET_FILE:glidekit>
+                   -DMPIEXEC=${MPIEXEC_EXECUTABLE} -DWORK=${CMAKE_BINARY_DIR}/mpi-check
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/mpi_check.cmake)
+  set(_mpi_env "GLIDEKIT_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
+  if(GLIDEKIT_SANITIZE)
+    list(APPEND _mpi_env "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+  endif()
+  set_tests_properties(mpi.two_ranks_identical_to_one_job PROPERTIES ENVIRONMENT "${_mpi_env}"
+                       TIMEOUT 300)
+endif()
+
 # The layering: a module's #includes name only the modules src/CMakeLists.txt declares for it.
 add_test(NAME module_deps.includes_match_declared
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
