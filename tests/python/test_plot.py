@@ -443,3 +443,23 @@ def test_plot_calibration_from_cli_output(cli, tmp_path):
     r = cli.run("plot", out)
     assert_png(out / "calibration.png")
     assert "calibration.png" in r.stdout
+
+
+def test_montecarlo_figure(tmp_path):
+    csv = tmp_path / "montecarlo.csv"
+    csv.write_text(
+        "sample,vehicle.mass_kg,ocean.profile.builtin,feasible,reason,endurance_days,range_km\n"
+        "0,60.1,east-sea-summer,true,,30,900\n1,59.9,east-sea-winter,true,,28,850\n"
+        "2,60.0,east-sea-summer,false,left its envelope,,\n3,60.2,east-sea-summer,true,,31,950\n")
+    fig = plot.plot_montecarlo(plot.read_csv(csv), tmp_path / "mc.png")
+    assert_png(tmp_path / "mc.png")
+    visible = [a for a in fig.axes if a.get_visible()]
+    # The numeric input, the members input (bars), endurance and range: the infeasible sample
+    # is left out of the outputs, and the outputs' percentiles are numpy's.
+    assert len(visible) == 4
+    assert visible[0].get_xlabel().startswith("input: ")
+    assert sum(p.get_height() for p in visible[1].patches) == 4
+    assert sum(p.get_height() for p in visible[2].patches) == 3
+    marks = [ln.get_xdata()[0] for ln in visible[2].lines]
+    np.testing.assert_allclose(marks, np.percentile([30, 28, 31], [5, 50, 95]))
+    plt.close(fig)
