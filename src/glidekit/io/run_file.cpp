@@ -285,6 +285,7 @@ const std::vector<std::string>& root_keys() {
     for (const auto& s : kSections) k.emplace_back(s.name);
     k.emplace_back("sweep");
     k.emplace_back("optimize");
+    k.emplace_back("montecarlo");
     k.emplace_back("name");
     k.emplace_back("description");
     return k;
