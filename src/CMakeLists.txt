@@ -16,9 +16,12 @@ glidekit_module(sim       DEPS glidekit::core glidekit::vehicle glidekit::hydro 
                                glidekit::dynamics Boost::headers)
 glidekit_module(calibration DEPS glidekit::core glidekit::vehicle glidekit::hydro glidekit::ocean
                                glidekit::analysis glidekit::dynamics glidekit::sim Ceres::ceres)  # sim: the 6-DOF replay
+glidekit_module(mission   DEPS glidekit::core glidekit::vehicle glidekit::hydro glidekit::ocean
+                               glidekit::actuators glidekit::analysis glidekit::control
+                               glidekit::dynamics glidekit::sim fmt::fmt)
 glidekit_module(io        DEPS glidekit::core glidekit::vehicle glidekit::hydro glidekit::ocean
                                glidekit::actuators glidekit::analysis glidekit::control
-                               glidekit::dynamics glidekit::sim glidekit::calibration yaml-cpp
+                               glidekit::dynamics glidekit::sim glidekit::calibration glidekit::mission yaml-cpp
                                nlohmann_json::nlohmann_json netCDF::netcdf)
 target_compile_definitions(glidekit_io PRIVATE
   GLIDEKIT_SOURCE_DATA_DIR="${GLIDEKIT_SOURCE_DATA_DIR}"

@@ -748,6 +748,77 @@ def _embed_in_markdown(md: Path, base: Path, figures: Sequence[Path]) -> None:
     os.replace(tmp, md)
 
 
+
+def _lonlat_to_km(lon, lat, lon0, lat0):
+    """Local east/north km about (lon0, lat0) (equirectangular; for drawing only)."""
+    k = 6371.0088 * np.pi / 180.0
+    return (np.asarray(lon) - lon0) * k * np.cos(np.radians(lat0)), (np.asarray(lat) - lat0) * k
+
+
+def plot_mission_map(track: Mapping[str, Any], plan: Mapping[str, Any] | None = None,
+                     path: str | os.PathLike | None = None):
+    """Plan view of a `glidekit plan --out` folder: the track (track.geojson), the waypoints
+    with their arrival radii, and at each surfacing the estimated and the true depth-averaged
+    current as arrows (km east/north of the start)."""
+    feats = track["features"]
+    line = next(f for f in feats if f["properties"].get("kind") == "track")
+    xy = np.asarray(line["geometry"]["coordinates"], dtype=float)
+    lon0, lat0 = xy[0]
+    e, n = _lonlat_to_km(xy[:, 0], xy[:, 1], lon0, lat0)
+    fig, ax = plt.subplots(figsize=(8, 6))
+    ax.plot(e, n, "-", color="0.3", lw=1, label="track (true)")
+    ax.plot(e[0], n[0], "ks", label="start")
+    for f in feats:
+        p = f["properties"]
+        if p.get("kind") != "waypoint":
+            continue
+        we, wn = _lonlat_to_km(*f["geometry"]["coordinates"], lon0, lat0)
+        r = p["radius_m"] / 1000.0
+        ax.add_patch(plt.Circle((we, wn), r, fill=False, color="tab:green"))
+        ax.plot(we, wn, "*", color="tab:green", ms=12)
+        ax.annotate(f"{p['name']} ({'reached' if p['reached'] else 'not reached'})", (we, wn),
+                    textcoords="offset points", xytext=(6, 6))
+    surf = [f for f in feats if f["properties"].get("kind") == "surfacing"]
+    if surf:
+        pts = np.asarray([f["geometry"]["coordinates"] for f in surf], dtype=float)
+        se, sn = _lonlat_to_km(pts[:, 0], pts[:, 1], lon0, lat0)
+        ax.plot(se, sn, "o", color="tab:blue", ms=4, label="surfacings")
+        span = max(np.ptp(e), np.ptp(n), 1.0)
+        scale = 0.15 * span / 0.3  # 0.3 m/s draws as 15 % of the map
+        for key, color, lab in (("est", "tab:red", "DAC estimated"),
+                                ("true", "tab:purple", "DAC true")):
+            u = np.array([f["properties"][f"dac_{key}_east_m_s"] for f in surf])
+            v = np.array([f["properties"][f"dac_{key}_north_m_s"] for f in surf])
+            ax.quiver(se, sn, u * scale, v * scale, angles="xy", scale_units="xy", scale=1,
+                      color=color, width=0.004, label=lab)
+    ax.set_xlabel("east (km)")
+    ax.set_ylabel("north (km)")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.grid(True, alpha=0.3)
+    title = "mission plan view"
+    if plan:
+        title += f": {plan.get('verdict', '')}"
+    ax.set_title(title, fontsize=9)
+    ax.legend(loc="best", fontsize=8)
+    return _finish(fig, path)
+
+
+def plot_mission_dac(dives: Mapping[str, Any], path: str | os.PathLike | None = None):
+    """Per-dive depth-averaged current (dives.csv): estimated from the GPS fix against dead
+    reckoning, and the true mean of the current along the track."""
+    k = _col(dives, "dive")
+    fig, axs = plt.subplots(2, 1, sharex=True, figsize=(7, 5))
+    for ax, comp in zip(axs, ("east", "north")):
+        ax.plot(k, _col(dives, f"dac_est_{comp}_m_s"), "o-", label="estimated (GPS - DR)")
+        ax.plot(k, _col(dives, f"dac_true_{comp}_m_s"), "s--", label="true (track mean)")
+        ax.set_ylabel(f"{comp} (m/s)")
+        ax.grid(True, alpha=0.3)
+    axs[0].legend(fontsize=8)
+    axs[0].set_title("depth-averaged current per dive")
+    axs[1].set_xlabel("dive")
+    return _finish(fig, path)
+
+
 def plot_run_dir(folder: str | os.PathLike, log=print, depth: int = 2) -> list[Path]:
     """Draw every figure the folder's files support into the folder, and those of the flights
     in its subfolders (up to `depth` levels) into each subfolder; returns the PNG paths."""
@@ -817,6 +888,15 @@ def plot_run_dir(folder: str | os.PathLike, log=print, depth: int = 2) -> list[P
         doc = load(p, read_json)
         if doc:
             draw(f"{p.stem}.png", plot_propulsion, doc)
+    if (d / "track.geojson").is_file():  # glidekit plan --out
+        track = load(d / "track.geojson", read_json)
+        plan = load(d / "plan.json", read_json) if (d / "plan.json").is_file() else None
+        if track:
+            draw("mission_map.png", plot_mission_map, track, plan)
+    if (d / "dives.csv").is_file():
+        dives = load(d / "dives.csv", read_csv)
+        if dives:
+            draw("mission_dac.png", plot_mission_dac, dives)
     if (d / "fit.csv").is_file():  # glidekit calibrate --out
         fit = load(d / "fit.csv", read_csv)
         if fit:
@@ -842,7 +922,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         print("usage: python3 -m glidekit.plot RUN_DIR\n\n"
               "Draws every figure the folder's results support (time_series.csv, ocean.json,\n"
               "*ocean*.csv, *steady*.json, *steady*.csv, *sweep*.csv, *propulsion*.json,\n"
-              "fit.csv) as\n"
+              "fit.csv, track.geojson, dives.csv) as\n"
               "PNGs into the folder.",
               file=sys.stderr if len(args) != 1 else sys.stdout)
         return 0 if args and args[0] in ("-h", "--help") else 2

@@ -9,6 +9,7 @@
 #include "glidekit/core/error.hpp"
 #include "glidekit/dynamics/dynamics.hpp"
 #include "glidekit/hydro/hydro_schema.hpp"
+#include "glidekit/io/mission_config.hpp"
 #include "glidekit/io/ocean_config.hpp"
 #include "glidekit/vehicle/vehicle_schema.hpp"
 
@@ -181,6 +182,7 @@ SimRun read_sim_run(const RunTree& run, const SimOverrides& overrides) {
                                                : 0.0;
   m.control = control::read_control(mr, &sr, *v, max_steering_rad);
   check_altitude(mr, m.control.yoyo, ocean->bottom_depth_m());
+  out.mission = read_mission_params(mr, ocean::LocalFrame(ocean->origin()));
   if (overrides.cycles) m.control.yoyo.cycles = *overrides.cycles;
   read_settings(sr, m.settings, m.control.heading.heading_rad);
   if (overrides.duration_s) m.settings.duration_s = *overrides.duration_s;

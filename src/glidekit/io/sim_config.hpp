@@ -5,7 +5,7 @@
 //             give the actuators' performance keys (actuators/*.hpp; absent: defaults).
 // ocean       io::read_ocean.
 // mission     control::read_control (yoyo, pitch_control, heading_deg, heading_control,
-//             thruster).
+//             thruster); io::read_mission_params (start_utc, waypoints, surfacing, aborts).
 // simulation  this file's keys (docs/dynamics.md has the table):
 //               integrator: rk4 | dopri5       (rk4)
 //               step_s                         (0.25; the adaptive integrator's largest step)
@@ -37,6 +37,7 @@
 #include <string_view>
 
 #include "glidekit/io/run_file.hpp"
+#include "glidekit/mission/mission.hpp"
 #include "glidekit/sim/model.hpp"
 
 namespace glidekit::io {
@@ -59,6 +60,7 @@ struct SimOverrides {
 struct SimRun {
   sim::Model model;  // finalize()d
   OutputSettings output;
+  mission::MissionParams mission;  // the mission keys `glidekit plan` flies (mission_config.hpp)
 };
 
 /// The `vehicle:` section as every command reads it (simulate, sweep, hydro, steady, calibrate,

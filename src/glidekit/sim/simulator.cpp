@@ -202,23 +202,27 @@ dynamics::Inputs inputs_at(const Model& m, const Data& d, double t_s) noexcept {
 void init(const Model& m, Data& d) {
   d = Data{};
   const double depth = m.settings.initial_depth_m.value_or(m.control.yoyo.climb_depth_m);
-  dynamics::set_position(d.x, Vector3(0, 0, depth));
+  const double t0 = m.settings.start_time_s;  // 0 unless a mission segment
+  d.t_s = t0;
+  d.battery.used_j = m.settings.initial_battery_used_j;
+  dynamics::set_position(d.x,
+                         Vector3(m.settings.initial_north_m, m.settings.initial_east_m, depth));
   dynamics::set_attitude(d.x,
                          dynamics::quaternion_from_euler(0, 0, m.settings.initial_heading_rad));
   // At rest relative to the water: nu = nu_c = [R^T v_c^n(p0, 0); 0].
   Vector6 nu0 = Vector6::Zero();
   if (m.dyn.current != nullptr)
     nu0.head<3>() = dynamics::attitude(d.x).toRotationMatrix().transpose() *
-                    m.dyn.current->velocity_ned(dynamics::position(d.x), 0.0);
+                    m.dyn.current->velocity_ned(dynamics::position(d.x), t0);
   dynamics::set_velocity(d.x, nu0);
-  d.act.engine = actuators::initial_buoyancy_engine(m.vehicle->buoyancy_engine.range_m3, 0.0, 0.0);
+  d.act.engine = actuators::initial_buoyancy_engine(m.vehicle->buoyancy_engine.range_m3, 0.0, t0);
   d.act.moving_mass =
-      actuators::initial_moving_mass(m.actuators.moving_mass, m.control.trim.dive_m, 0.0, 0.0);
+      actuators::initial_moving_mass(m.actuators.moving_mass, m.control.trim.dive_m, 0.0, t0);
   if (m.actuators.rudder)
-    d.act.rudder = actuators::initial_rudder(*m.actuators.rudder, 0.0, 0.0);
+    d.act.rudder = actuators::initial_rudder(*m.actuators.rudder, 0.0, t0);
   else
-    d.act.rudder.angle = actuators::hold(0.0, 0.0);
-  d.ctl.yoyo = control::initial_yoyo(0.0, actuators::Phase::dive);
+    d.act.rudder.angle = actuators::hold(t0, 0.0);
+  d.ctl.yoyo = control::initial_yoyo(t0, actuators::Phase::dive);
   d.columns = time_series_columns();
   if (m.settings.record) {
     const double n = m.settings.duration_s.value_or(86400.0) / m.settings.output_interval_s;
@@ -227,7 +231,7 @@ void init(const Model& m, Data& d) {
   start_cycle(d);
   if (m.settings.record) {
     record(m, d);
-    d.next_record_s = m.settings.output_interval_s;
+    d.next_record_s = t0 + m.settings.output_interval_s;
   }
   // Can it dive and climb at all with the mission's engine volume (sim/preflight.hpp)? If
   // not, the run ends here, at t = 0, as a failure; the first tick() returns false.
@@ -242,7 +246,7 @@ void init(const Model& m, Data& d) {
 bool tick(const Model& m, Data& d) {
   if (d.ticks == 0 && d.failed) return false;  // init found that it cannot fly
   const double t0 = d.t_s;
-  const double t1 = static_cast<double>(d.ticks + 1) * tick_period(m);
+  const double t1 = m.settings.start_time_s + static_cast<double>(d.ticks + 1) * tick_period(m);
   const Vector3 p = dynamics::position(d.x);
   const Vector3 e = dynamics::euler_from_quaternion(dynamics::attitude(d.x));
 

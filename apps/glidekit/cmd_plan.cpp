@@ -1,0 +1,129 @@
+// glidekit plan: fly a mission (mission:, waypoints) segment by segment through the 6-DOF and
+// report when it arrives at each waypoint, with how much energy, steering what heading.
+//
+//   glidekit plan [RUN.yaml] [--set K=V] [--out DIR] [--json]
+// Text: per waypoint ETA (UTC), distance, energy, battery left, margins, mean heading steered,
+// mean estimated and true depth-averaged current; the per-dive table; the verdict. --out DIR:
+// plan.json, dives.csv, track.geojson (`glidekit plot DIR` draws them). Progress on stderr
+// when it is a terminal. Exit 0 when the mission was planned (reached or not: the verdict says
+// which), 1 when the flight left its envelope, 2 for bad input (a run without waypoints too).
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "command.hpp"
+#include "common.hpp"
+#include "glidekit/core/error.hpp"
+#include "glidekit/io/mission_output.hpp"
+#include "glidekit/io/output.hpp"
+#include "glidekit/io/sim_config.hpp"
+#include "glidekit/mission/mission.hpp"
+
+namespace glidekit::cli {
+namespace {
+
+struct Options {
+  RunOptions run;
+  std::string out;
+};
+
+std::string or_dash(const nlohmann::json& j, const char* fmt_spec) {
+  if (j.is_null()) return "-";
+  if (j.is_string()) return j.get<std::string>();
+  return fmt::format(fmt::runtime(fmt_spec), j.get<double>());
+}
+
+int plan(const Options& o) {
+  const io::RunTree tree = load_run(o.run);
+  io::SimOverrides ov;
+  ov.cycles = 1;  // the mission sets each segment's end; this only satisfies the run check
+  const io::SimRun run = io::read_sim_run(tree, ov);
+  const mission::MissionParams& p = run.mission;
+  if (p.waypoints.empty())
+    throw InputError(fmt::format("glidekit plan: {}: the run has no mission.waypoints to plan",
+                                 o.run.run_file.empty() ? "the default run" : o.run.run_file));
+  if (!o.out.empty()) io::checked_output_dir(o.out, io::mission_output_names(), "--out");
+
+  const bool tty = ::isatty(STDERR_FILENO) != 0;
+  auto last = std::chrono::steady_clock::now() - std::chrono::seconds(1);
+  mission::Progress show;
+  if (tty)
+    show = [&last](double t, int dive, int wp) {
+      const auto now = std::chrono::steady_clock::now();
+      if (now - last > std::chrono::milliseconds(500)) {
+        last = now;
+        std::fprintf(stderr, "\rplan: t = %.1f h, dive %d, waypoint %d   ", t / 3600.0, dive,
+                     wp + 1);
+      }
+    };
+  const mission::MissionResult r = mission::run_mission(run.model, p, show);
+  if (tty) std::fprintf(stderr, "\r%60s\r", "");
+  std::vector<std::filesystem::path> written;
+  if (!o.out.empty()) written = io::write_mission_outputs(o.out, run.model, p, r);
+
+  const nlohmann::json doc = io::plan_json(run.model, p, r);
+  if (o.run.json) {
+    print_json(doc);
+  } else {
+    fmt::print("glidekit plan: {} ({} waypoints, start {})\n", run.model.name, p.waypoints.size(),
+               or_dash(doc["start_utc"], "{}"));
+    fmt::print("  speed through water (flight model): {:.3f} m/s\n", r.water_speed_model_m_s);
+    fmt::print("  {:<10} {:>9} {:>7} {:<21} {:>8} {:>9} {:>9} {:>9} {:>8}  {:>15}  {:>15}\n",
+               "waypoint", "dist_km", "reached", "eta_utc", "elapsed_h", "energy_kj", "left_kj",
+               "margin_kj", "head_deg", "dac_est_e,n_m_s", "dac_true_e,n_m_s");
+    for (const auto& w : doc["waypoints"]) {
+      const bool reached = w["reached"].get<bool>();
+      fmt::print(
+          "  {:<10} {:>9.2f} {:>7} {:<21} {:>8} {:>9} {:>9} {:>9} {:>8}  {:>7.3f},{:>7.3f}  "
+          "{:>7.3f},{:>7.3f}\n",
+          w["name"].get<std::string>(), w["distance_m"].get<double>() / 1000.0,
+          reached ? "yes" : "no", or_dash(w["eta_utc"], "{}"),
+          reached ? fmt::format("{:.2f}", w["elapsed_s"].get<double>() / 3600.0) : "-",
+          reached ? fmt::format("{:.1f}", w["energy_j"].get<double>() / 1000.0) : "-",
+          reached ? fmt::format("{:.1f}", w["battery_left_j"].get<double>() / 1000.0) : "-",
+          reached ? fmt::format("{:.1f}", w["energy_margin_j"].get<double>() / 1000.0) : "-",
+          or_dash(w["heading_deg"], "{:.1f}"), w["dac_est_east_m_s"].get<double>(),
+          w["dac_est_north_m_s"].get<double>(), w["dac_true_east_m_s"].get<double>(),
+          w["dac_true_north_m_s"].get<double>());
+    }
+    fmt::print("  dives (surfacing to surfacing):\n");
+    fmt::print("  {:>4} {:>3} {:<20} {:>9} {:>10} {:>8} {:>15} {:>15} {:>6} {:>7} {:>8}\n", "dive",
+               "yos", "end_utc", "end_lat", "end_lon", "head_deg", "dac_est_e,n", "dac_true_e,n",
+               "dr_m", "max_z_m", "energy_kj");
+    for (const auto& d : doc["dives"]) {
+      fmt::print(
+          "  {:>4} {:>3} {:<20} {:>9.5f} {:>10.5f} {:>8.1f} {:>7.3f},{:>7.3f} "
+          "{:>7.3f},{:>7.3f} {:>6.0f} {:>7.1f} {:>8.1f}\n",
+          d["dive"].get<int>(), d["yos"].get<long>(), or_dash(d["end_utc"], "{}").substr(0, 20),
+          d["end_lat_deg"].get<double>(), d["end_lon_deg"].get<double>(),
+          d["heading_deg"].get<double>(), d["dac_est_east_m_s"].get<double>(),
+          d["dac_est_north_m_s"].get<double>(), d["dac_true_east_m_s"].get<double>(),
+          d["dac_true_north_m_s"].get<double>(), d["dr_error_m"].get<double>(),
+          d["max_depth_m"].get<double>(), d["energy_j"].get<double>() / 1000.0);
+    }
+    fmt::print("  end: {}\n", r.end_reason);
+    fmt::print("  verdict: {}\n", io::plan_verdict(p, r));
+    for (const auto& f : written) fmt::print("  wrote {}\n", f.string());
+  }
+  if (r.failed) throw RunError(r.end_reason);
+  return 0;
+}
+
+const bool registered = register_command(
+    {"plan", "Plan a mission: fly its waypoints, report ETA, energy and heading per waypoint", 45,
+     [](CLI::App& sub) -> Action {
+       auto o = std::make_shared<Options>();
+       sub.footer(
+           "The glider navigates with what it knows: dead reckoning from its depth rate and "
+           "flight model underwater, the depth-averaged current from its GPS fixes, the "
+           "heading corrected for that estimate (docs/missions.md).");
+       add_run_options(sub, o->run);
+       sub.add_option("--out", o->out, "Write plan.json, dives.csv and track.geojson into DIR");
+       return [o] { return plan(*o); };
+     }});
+
+}  // namespace
+}  // namespace glidekit::cli

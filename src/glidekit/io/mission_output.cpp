@@ -1,0 +1,245 @@
+#include "glidekit/io/mission_output.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "glidekit/io/output.hpp"
+#include "glidekit/io/utc_time.hpp"
+#include "glidekit/mission/navigation.hpp"
+
+namespace glidekit::io {
+
+namespace {
+
+using nlohmann::json;
+
+ocean::Geodetic geo(const sim::Model& m, double north_m, double east_m) {
+  return m.frame->to_geodetic(Vector3(north_m, east_m, 0.0));
+}
+
+/// ISO-8601 UTC of mission time t, or null without a start_utc.
+json utc(const mission::MissionParams& p, double t_s) {
+  if (!p.start_unix_s) return nullptr;
+  return format_utc_time(*p.start_unix_s + t_s);
+}
+
+double heading_deg(double s, double c) {
+  return mission::wrap_2pi(std::atan2(s, c)) * kRadToDeg;
+}
+
+double safe_div(double a, double b) {
+  return b > 0 ? a / b : 0.0;
+}
+
+}  // namespace
+
+std::vector<std::string> mission_output_names() {
+  return {"plan.json", "dives.csv", "track.geojson"};
+}
+
+std::string plan_verdict(const mission::MissionParams& p, const mission::MissionResult& r) {
+  if (r.reached_all)
+    return fmt::format(
+        "reached all {} waypoints in {:.1f} h with {:.0f} % of the usable battery "
+        "left",
+        p.waypoints.size(), r.t_end_s / 3600.0,
+        100 * safe_div(r.battery_left_j, r.battery_usable_j));
+  std::size_t reached = 0;
+  for (const auto& w : r.waypoints) reached += w.reached ? 1 : 0;
+  const std::string next =
+      reached < p.waypoints.size() ? p.waypoints[reached].name : std::string("?");
+  return fmt::format("NOT REACHED: {} of {} waypoints; '{}' not reached: {}", reached,
+                     p.waypoints.size(), next, r.end_reason);
+}
+
+json plan_json(const sim::Model& m, const mission::MissionParams& p,
+               const mission::MissionResult& r) {
+  json doc;
+  doc["vehicle"] = m.name;
+  doc["start_utc"] = utc(p, 0);
+  doc["end_utc"] = utc(p, r.t_end_s);
+  doc["elapsed_s"] = r.t_end_s;
+  doc["reached_all"] = r.reached_all;
+  doc["failed"] = r.failed;
+  doc["end_reason"] = r.end_reason;
+  doc["verdict"] = plan_verdict(p, r);
+  doc["energy_j"] = r.energy_used_j;
+  doc["battery_left_j"] = r.battery_left_j;
+  doc["battery_usable_j"] = r.battery_usable_j;
+  doc["battery_reserve_j"] = r.reserve_j;
+  doc["max_mission_s"] = p.max_mission_s;
+  doc["water_speed_model_m_s"] = r.water_speed_model_m_s;
+  doc["dive_count"] = r.dives.size();
+  json wps = json::array();
+  for (std::size_t i = 0; i < p.waypoints.size(); ++i) {
+    const mission::Waypoint& w = p.waypoints[i];
+    const mission::WaypointResult& wr = r.waypoints[i];
+    const ocean::Geodetic g = geo(m, w.north_m, w.east_m);
+    json j;
+    j["name"] = w.name;
+    j["lat_deg"] = g.latitude_deg;
+    j["lon_deg"] = g.longitude_deg;
+    j["x_m"] = w.east_m;
+    j["y_m"] = w.north_m;
+    j["radius_m"] = w.radius_m;
+    j["distance_m"] = wr.distance_m;
+    j["reached"] = wr.reached;
+    j["eta_utc"] = wr.reached ? utc(p, wr.t_s) : json(nullptr);
+    j["elapsed_s"] = wr.reached ? json(wr.t_s) : json(nullptr);
+    j["energy_j"] = wr.reached ? json(wr.energy_j) : json(nullptr);
+    j["battery_left_j"] = wr.reached ? json(wr.battery_left_j) : json(nullptr);
+    j["time_margin_s"] = wr.reached ? json(p.max_mission_s - wr.t_s) : json(nullptr);
+    j["energy_margin_j"] = wr.reached ? json(wr.battery_left_j - r.reserve_j) : json(nullptr);
+    j["dives"] = wr.dives;
+    const double T = wr.time_on_leg_s;
+    j["heading_deg"] =
+        T > 0 ? json(heading_deg(wr.heading_sum_rad_sin, wr.heading_sum_rad_cos)) : json(nullptr);
+    j["dac_est_east_m_s"] = safe_div(wr.dac_est_east_sum, T);
+    j["dac_est_north_m_s"] = safe_div(wr.dac_est_north_sum, T);
+    j["dac_true_east_m_s"] = safe_div(wr.dac_true_east_sum, T);
+    j["dac_true_north_m_s"] = safe_div(wr.dac_true_north_sum, T);
+    wps.push_back(j);
+  }
+  doc["waypoints"] = wps;
+  json dives = json::array();
+  for (const mission::DiveRecord& d : r.dives) {
+    const ocean::Geodetic a = geo(m, d.start_north_m, d.start_east_m);
+    const ocean::Geodetic b = geo(m, d.end_north_m, d.end_east_m);
+    dives.push_back(
+        {{"dive", d.number},
+         {"waypoint", p.waypoints[static_cast<std::size_t>(d.waypoint)].name},
+         {"yos", d.yos},
+         {"start_s", d.t_start_s},
+         {"end_s", d.t_end_s},
+         {"start_utc", utc(p, d.t_start_s)},
+         {"end_utc", utc(p, d.t_end_s)},
+         {"start_lat_deg", a.latitude_deg},
+         {"start_lon_deg", a.longitude_deg},
+         {"end_lat_deg", b.latitude_deg},
+         {"end_lon_deg", b.longitude_deg},
+         {"heading_deg", d.heading_rad * kRadToDeg},
+         {"current_too_strong", d.current_too_strong},
+         {"dac_est_east_m_s", d.dac_est_east_m_s},
+         {"dac_est_north_m_s", d.dac_est_north_m_s},
+         {"dac_true_east_m_s", d.dac_true_east_m_s},
+         {"dac_true_north_m_s", d.dac_true_north_m_s},
+         {"dr_error_m", std::hypot(d.end_north_m - d.dr_north_m, d.end_east_m - d.dr_east_m)},
+         {"max_depth_m", d.max_depth_m},
+         {"energy_j", d.energy_j},
+         {"surface_s", d.surface_s},
+         {"water_speed_est_m_s", d.water_speed_est_m_s},
+         {"surfaced_for", d.surfaced_for}});
+  }
+  doc["dives"] = dives;
+  return doc;
+}
+
+std::string dives_csv(const sim::Model& m, const mission::MissionParams& p,
+                      const mission::MissionResult& r) {
+  std::ostringstream os;
+  CsvWriter w(os, {"dive",
+                   "waypoint",
+                   "yos",
+                   "start_time_s",
+                   "end_time_s",
+                   "start_utc",
+                   "end_utc",
+                   "start_lat_deg",
+                   "start_lon_deg",
+                   "end_lat_deg",
+                   "end_lon_deg",
+                   "heading_deg",
+                   "dac_est_east_m_s",
+                   "dac_est_north_m_s",
+                   "dac_true_east_m_s",
+                   "dac_true_north_m_s",
+                   "dr_error_m",
+                   "max_depth_m",
+                   "energy_j",
+                   "surface_s",
+                   "surfaced_for"});
+  const auto s = [](const json& j) { return j.is_null() ? std::string() : j.get<std::string>(); };
+  for (const mission::DiveRecord& d : r.dives) {
+    const ocean::Geodetic a = geo(m, d.start_north_m, d.start_east_m);
+    const ocean::Geodetic b = geo(m, d.end_north_m, d.end_east_m);
+    const auto f = [](double v) { return format_number(v); };
+    w.row_text({std::to_string(d.number),
+                p.waypoints[static_cast<std::size_t>(d.waypoint)].name,
+                std::to_string(d.yos),
+                f(d.t_start_s),
+                f(d.t_end_s),
+                s(utc(p, d.t_start_s)),
+                s(utc(p, d.t_end_s)),
+                f(a.latitude_deg),
+                f(a.longitude_deg),
+                f(b.latitude_deg),
+                f(b.longitude_deg),
+                f(d.heading_rad * kRadToDeg),
+                f(d.dac_est_east_m_s),
+                f(d.dac_est_north_m_s),
+                f(d.dac_true_east_m_s),
+                f(d.dac_true_north_m_s),
+                f(std::hypot(d.end_north_m - d.dr_north_m, d.end_east_m - d.dr_east_m)),
+                f(d.max_depth_m),
+                f(d.energy_j),
+                f(d.surface_s),
+                d.surfaced_for});
+  }
+  return os.str();
+}
+
+json track_geojson(const sim::Model& m, const mission::MissionParams& p,
+                   const mission::MissionResult& r) {
+  json features = json::array();
+  json coords = json::array();
+  for (const mission::TrackPoint& t : r.track) {
+    const ocean::Geodetic g = geo(m, t.north_m, t.east_m);
+    coords.push_back({g.longitude_deg, g.latitude_deg});
+  }
+  features.push_back({{"type", "Feature"},
+                      {"geometry", {{"type", "LineString"}, {"coordinates", coords}}},
+                      {"properties", {{"kind", "track"}, {"vehicle", m.name}}}});
+  for (std::size_t i = 0; i < p.waypoints.size(); ++i) {
+    const mission::Waypoint& w = p.waypoints[i];
+    const ocean::Geodetic g = geo(m, w.north_m, w.east_m);
+    features.push_back(
+        {{"type", "Feature"},
+         {"geometry", {{"type", "Point"}, {"coordinates", {g.longitude_deg, g.latitude_deg}}}},
+         {"properties",
+          {{"kind", "waypoint"},
+           {"name", w.name},
+           {"radius_m", w.radius_m},
+           {"reached", r.waypoints[i].reached}}}});
+  }
+  for (const mission::DiveRecord& d : r.dives) {
+    const ocean::Geodetic g = geo(m, d.end_north_m, d.end_east_m);
+    features.push_back(
+        {{"type", "Feature"},
+         {"geometry", {{"type", "Point"}, {"coordinates", {g.longitude_deg, g.latitude_deg}}}},
+         {"properties",
+          {{"kind", "surfacing"},
+           {"dive", d.number},
+           {"time_utc", utc(p, d.t_end_s)},
+           {"dac_est_east_m_s", d.dac_est_east_m_s},
+           {"dac_est_north_m_s", d.dac_est_north_m_s},
+           {"dac_true_east_m_s", d.dac_true_east_m_s},
+           {"dac_true_north_m_s", d.dac_true_north_m_s}}}});
+  }
+  return {{"type", "FeatureCollection"}, {"features", features}};
+}
+
+std::vector<std::filesystem::path> write_mission_outputs(const std::filesystem::path& dir,
+                                                         const sim::Model& m,
+                                                         const mission::MissionParams& p,
+                                                         const mission::MissionResult& r) {
+  OutputDir set(dir, mission_output_names());
+  write_json_atomic(set.temp_file("plan.json"), plan_json(m, p, r));
+  write_text_atomic(set.temp_file("dives.csv"), dives_csv(m, p, r));
+  write_json_atomic(set.temp_file("track.geojson"), track_geojson(m, p, r));
+  set.commit();
+  return {dir / "plan.json", dir / "dives.csv", dir / "track.geojson"};
+}
+
+}  // namespace glidekit::io

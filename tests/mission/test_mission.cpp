@@ -1,0 +1,173 @@
+// mission/mission: short missions through the 6-DOF (a few km, a few hours of flight), on and
+// off the easy axis, and the aborts.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "glidekit/io/mission_output.hpp"
+#include "glidekit/io/sim_config.hpp"
+#include "glidekit/mission/mission.hpp"
+
+namespace glidekit {
+namespace {
+
+struct Flown {
+  io::SimRun run;
+  mission::MissionResult r;
+};
+
+/// east-sea-60kg in east-sea-summer, 10-200 m at 35 deg, with `current` and `mission` keys.
+Flown fly(const std::string& current, const std::string& mission_keys) {
+  const std::string yaml =
+      "vehicle: {builtin: east-sea-60kg}\n"
+      "ocean: {builtin: east-sea-summer, latitude_deg: 37.5, longitude_deg: 130.9, current: " +
+      current +
+      "}\n"
+      "mission:\n"
+      "  yoyo: {climb_depth_m: 10, dive_depth_m: 200, pitch_deg: 35, cycles: 1}\n"
+      "  start_utc: 2026-06-01T00:00:00Z\n" +
+      mission_keys;
+  Flown f{io::read_sim_run(io::load_run_text(yaml, "<test>")), {}};
+  f.r = mission::run_mission(f.run.model, f.run.mission);
+  return f;
+}
+
+double heading_deg(const mission::MissionResult& r, std::size_t wp) {
+  const auto& w = r.waypoints[wp];
+  double h = std::atan2(w.heading_sum_rad_sin, w.heading_sum_rad_cos) * 180 / kPi;
+  return h < 0 ? h + 360 : h;
+}
+
+TEST(Mission, EastAgainstACurrentFromTheNorth) {
+  // The pilot's case, shortened to 4 km: arrives, crabbing north of east, at an ETA close to
+  // distance over the speed made good the flight model predicts.
+  const Flown f = fly("{type: uniform, speed_m_s: 0.3, direction_deg: 180}",
+                      "  surface_every_h: 1\n"
+                      "  waypoints: [{name: E4, x_m: 4000, y_m: 0, radius_m: 500}]\n");
+  const auto& r = f.r;
+  ASSERT_TRUE(r.reached_all) << r.end_reason;
+  EXPECT_FALSE(r.failed);
+  const auto& w = r.waypoints[0];
+  EXPECT_TRUE(w.reached);
+  // Steering north of east (into the current), and not absurdly so.
+  const double h = heading_deg(r, 0);
+  EXPECT_LT(h, 90.0);
+  EXPECT_GT(h, 20.0);
+  // Each dive after the first steers with a current estimate: north of east by the crab angle.
+  for (std::size_t i = 1; i < r.dives.size(); ++i)
+    EXPECT_LT(r.dives[i].heading_rad * 180 / kPi, 80.0) << "dive " << i + 1;
+  // ETA against distance / speed made good: U from the flight model, c = 0.3 m/s across.
+  const double U = r.water_speed_model_m_s;
+  ASSERT_GT(U, 0.3);
+  const double smg = std::sqrt(U * U - 0.09);
+  const double underwater = w.time_on_leg_s;
+  EXPECT_NEAR(underwater, (4000.0 - 500.0) / smg, 0.5 * (4000.0 / smg));
+  // The estimate of the current after the first dive is the true one to within 0.05 m/s.
+  for (const auto& d : r.dives) {
+    EXPECT_NEAR(d.dac_true_north_m_s, -0.3, 0.01);
+    EXPECT_NEAR(d.dac_est_north_m_s, d.dac_true_north_m_s, 0.05) << "dive " << d.number;
+    EXPECT_NEAR(d.dac_est_east_m_s, d.dac_true_east_m_s, 0.05) << "dive " << d.number;
+  }
+  // Energy carried across the segments: the waypoint's energy is the sum of the dives'.
+  double e = 0;
+  for (const auto& d : r.dives) e += d.energy_j;
+  EXPECT_NEAR(w.energy_j, e, 1e-6 * e);
+  EXPECT_NEAR(r.battery_left_j, r.battery_usable_j - e, 1e-6 * e);
+}
+
+TEST(Mission, SouthWestWithACurrentFromTheSide) {
+  // Two waypoints given in latitude/longitude, the first to the south-west, a 0.15 m/s current
+  // flowing north-west (across the first leg).
+  const Flown f = fly("{type: uniform, speed_m_s: 0.15, direction_deg: 315}",
+                      "  surface_every_h: 1\n"
+                      "  waypoints:\n"
+                      "    - {name: SW, lat_deg: 37.48, lon_deg: 130.875, radius_m: 400}\n"
+                      "    - {name: back, x_m: 0, y_m: 0, radius_m: 400}\n");
+  const auto& r = f.r;
+  ASSERT_TRUE(r.reached_all) << r.end_reason;
+  const auto& p = f.run.mission.waypoints;
+  EXPECT_LT(p[0].north_m, -2000);
+  EXPECT_LT(p[0].east_m, -2000);
+  // The fix at each arrival is inside the radius.
+  for (std::size_t i = 0; i < 2; ++i) {
+    const auto& wr = r.waypoints[i];
+    ASSERT_TRUE(wr.reached);
+    const mission::DiveRecord* last = nullptr;
+    for (const auto& d : r.dives)
+      if (d.waypoint == static_cast<int>(i)) last = &d;
+    ASSERT_NE(last, nullptr);
+    EXPECT_LE(std::hypot(last->end_north_m - p[i].north_m, last->end_east_m - p[i].east_m),
+              p[i].radius_m);
+  }
+  // The current comes from the glider's left on the first leg (bearing ~223 deg): it steers
+  // left of the bearing, i.e. a heading below it, and the second leg right of its bearing.
+  const double b0 = std::atan2(p[0].east_m, p[0].north_m) * 180 / kPi + 360;
+  EXPECT_LT(heading_deg(r, 0), b0 - 5);
+  EXPECT_GT(heading_deg(r, 1), b0 - 180 + 5);
+}
+
+TEST(Mission, CurrentStrongerThanTheGliderEndsWithAVerdict) {
+  const Flown f = fly("{type: uniform, speed_m_s: 0.8, direction_deg: 270}",
+                      "  surface_every_h: 1\n"
+                      "  abort_no_progress_surfacings: 2\n"
+                      "  waypoints: [{name: E3, x_m: 3000, y_m: 0}]\n");
+  const auto& r = f.r;
+  EXPECT_FALSE(r.reached_all);
+  EXPECT_FALSE(r.waypoints[0].reached);
+  EXPECT_NE(r.end_reason.find("no progress"), std::string::npos) << r.end_reason;
+  EXPECT_TRUE(r.dives.back().current_too_strong);
+  const std::string v = io::plan_verdict(f.run.mission, r);
+  EXPECT_NE(v.find("NOT REACHED"), std::string::npos) << v;
+  EXPECT_LT(r.t_end_s, 12 * 3600.0);
+}
+
+TEST(Mission, BatteryReserveAborts) {
+  // A 60 Wh pack (216 kJ usable at 100 %) with a 50 % reserve: a few dives at ~6 kJ per yo.
+  const std::string yaml =
+      "vehicle: {builtin: east-sea-60kg, battery: {capacity_wh: 60}}\n"
+      "ocean: {builtin: east-sea-summer}\n"
+      "mission:\n"
+      "  yoyo: {cycles: 1}\n"
+      "  battery_reserve_fraction: 0.5\n"
+      "  waypoints: [{x_m: 50000, y_m: 0}]\n";
+  const io::SimRun run = io::read_sim_run(io::load_run_text(yaml, "<test>"));
+  const mission::MissionResult r = mission::run_mission(run.model, run.mission);
+  EXPECT_FALSE(r.reached_all);
+  EXPECT_NE(r.end_reason.find("battery reserve"), std::string::npos) << r.end_reason;
+  EXPECT_LE(r.battery_left_j, r.reserve_j + 1.0);
+  EXPECT_GT(r.battery_left_j, 0.4 * r.battery_usable_j);
+}
+
+TEST(Mission, DepthLimitAborts) {
+  const std::string yaml =
+      "vehicle: {builtin: east-sea-60kg}\nocean: {builtin: east-sea-summer}\n"
+      "mission: {yoyo: {cycles: 1}, abort_depth_m: 150, waypoints: [{x_m: 5000, y_m: 0}]}\n";
+  const io::SimRun run = io::read_sim_run(io::load_run_text(yaml, "<test>"));
+  const mission::MissionResult r = mission::run_mission(run.model, run.mission);
+  EXPECT_NE(r.end_reason.find("depth limit"), std::string::npos) << r.end_reason;
+  EXPECT_LT(r.t_end_s, 1200);
+}
+
+TEST(MissionConfig, BadWaypointsNameTheKey) {
+  const auto read = [](const std::string& m) {
+    return io::read_sim_run(io::load_run_text("mission: " + m + "\n", "<t>"));
+  };
+  try {
+    read("{yoyo: {cycles: 1}, waypoints: [{lat_deg: 37, x_m: 10}]}");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("mission.waypoints[0]"), std::string::npos) << e.what();
+  }
+  try {
+    read("{yoyo: {cycles: 1}, start_utc: yesterday, waypoints: [{x_m: 1, y_m: 1}]}");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("start_utc"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(read("{yoyo: {cycles: 1}, waypoints: [{x_m: 1, y_m: 1, radius_m: -5}]}"),
+               InputError);
+}
+
+}  // namespace
+}  // namespace glidekit
