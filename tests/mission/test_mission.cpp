@@ -57,12 +57,23 @@ TEST(Mission, EastAgainstACurrentFromTheNorth) {
   // Each dive after the first steers with a current estimate: north of east by the crab angle.
   for (std::size_t i = 1; i < r.dives.size(); ++i)
     EXPECT_LT(r.dives[i].heading_rad * 180 / kPi, 80.0) << "dive " << i + 1;
-  // ETA against distance / speed made good: U from the flight model, c = 0.3 m/s across.
-  const double U = r.water_speed_model_m_s;
+  // ETA against distance / speed made good. The first dive steers the bearing without a
+  // current estimate and is set south; from the second on, the glider knows the current, and
+  // its time underwater is the distance left over the speed made good of the navigation
+  // triangle, computed here from the true current (0.3 m/s south) and the glider's speed.
+  ASSERT_GE(r.dives.size(), 2u);
+  const auto& d2 = r.dives[1];
+  const double U = d2.water_speed_est_m_s;
   ASSERT_GT(U, 0.3);
-  const double smg = std::sqrt(U * U - 0.09);
-  const double underwater = w.time_on_leg_s;
-  EXPECT_NEAR(underwater, (4000.0 - 500.0) / smg, 0.5 * (4000.0 / smg));
+  const double tn = -d2.start_north_m, te = 4000.0 - d2.start_east_m;
+  const double D = std::hypot(tn, te);
+  const double c_a = -0.3 * tn / D, c_x = 0.3 * te / D;  // along the bearing, to starboard
+  const double Vg = std::sqrt(U * U - c_x * c_x) + c_a;
+  ASSERT_GT(Vg, 0.05);
+  double underwater = 0;
+  for (std::size_t i = 1; i < r.dives.size(); ++i)
+    underwater += r.dives[i].t_end_s - r.dives[i].t_start_s;
+  EXPECT_NEAR(underwater, (D - 500.0) / Vg, 0.25 * D / Vg);
   // The estimate of the current after the first dive is the true one to within 0.05 m/s.
   for (const auto& d : r.dives) {
     EXPECT_NEAR(d.dac_true_north_m_s, -0.3, 0.01);
