@@ -13,7 +13,8 @@
 #include "glidekit/study/distribute.hpp"
 #include "glidekit/study/montecarlo.hpp"
 
-namespace glidekit::cli {
+// A namespace per command file: the unity build compiles several of them as one translation unit.
+namespace glidekit::cli::cmd_montecarlo {
 namespace {
 
 namespace fs = std::filesystem;
@@ -208,4 +209,4 @@ const bool registered = register_command(
      }});
 
 }  // namespace
-}  // namespace glidekit::cli
+}  // namespace glidekit::cli::cmd_montecarlo

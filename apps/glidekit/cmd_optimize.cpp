@@ -14,7 +14,8 @@
 #include "glidekit/io/sim_config.hpp"
 #include "glidekit/study/optimize.hpp"
 
-namespace glidekit::cli {
+// A namespace per command file: the unity build compiles several of them as one translation unit.
+namespace glidekit::cli::cmd_optimize {
 namespace {
 
 namespace fs = std::filesystem;
@@ -157,4 +158,4 @@ const bool registered = register_command(
      }});
 
 }  // namespace
-}  // namespace glidekit::cli
+}  // namespace glidekit::cli::cmd_optimize

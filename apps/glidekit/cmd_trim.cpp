@@ -13,7 +13,8 @@
 #include "glidekit/core/error.hpp"
 #include "glidekit/io/sim_config.hpp"
 
-namespace glidekit::cli {
+// A namespace per command file: the unity build compiles several of them as one translation unit.
+namespace glidekit::cli::cmd_trim {
 namespace {
 
 struct Options {
@@ -123,4 +124,4 @@ const bool registered = register_command(
      }});
 
 }  // namespace
-}  // namespace glidekit::cli
+}  // namespace glidekit::cli::cmd_trim
