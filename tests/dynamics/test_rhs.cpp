@@ -249,6 +249,45 @@ TEST(Current, RelativeDynamicsIndependentOfUniformCurrent) {
   }
 }
 
+TEST(MassMatrix, CachedFactorisationMatchesAFreshSolveAsTheMovingMassMoves) {
+  // While the moving mass stands still, acceleration() solves with the factorisation cached
+  // in Data (mass_matrix.cpp); it must give the derivative of a fresh block solve at every
+  // state and density, and be rebuilt when the moving mass moves (or rolls).
+  Fixture f;
+  f.v.moving_mass.roll_radius_m = 0.02;  // the roll moves the CG too
+  // Density and temperature change with depth, so each evaluation sees another rho.
+  f.m.water = WaterTable::sample(
+      [](double z) {
+        ocean::WaterProperties w = water(1020.0 + 0.05 * z);
+        w.temperature_c = 18.0 - 0.05 * z;
+        return w;
+      },
+      200.0, 1.0);
+  std::mt19937 rng(11);
+  const std::vector<std::pair<double, double>> keys = {
+      {0.0, 0.0}, {0.03, 0.0}, {0.03, 0.4}, {-0.05, -0.3}, {0.0, 0.0}};
+  for (const auto& [x_mm, roll] : keys) {
+    Inputs u;
+    u.moving_mass_x_m = x_mm;
+    u.moving_mass_roll_rad = roll;
+    u.engine_volume_m3 = 1e-4;
+    for (int k = 0; k < 4; ++k) {
+      const StateVector x = random_state(rng);
+      StateVector cached, fresh;
+      rhs(f.m, f.d, 0.0, x, u, cached);  // the same Data throughout: the cache
+      Data d0;
+      rhs(f.m, d0, 0.0, x, u, fresh);  // a fresh Data: the block solve
+      EXPECT_FALSE(d0.mass_factored);
+      // The first evaluation at a new key solves fresh; from the second on, the cache.
+      EXPECT_EQ(f.d.mass_factored, k > 0) << x_mm << " " << roll << " " << k;
+      for (int i = 0; i < kStateSize; ++i)
+        EXPECT_NEAR(cached[i], fresh[i], 1e-12 * (1.0 + std::abs(fresh[i])))
+            << "x_mm " << x_mm << " roll " << roll << " component " << i;
+    }
+  }
+  EXPECT_EQ(f.d.mass_cache.factorisations, static_cast<long long>(keys.size()));
+}
+
 TEST(Rhs, AllocatesNothing) {
   Fixture f;
   std::mt19937 rng(5);

@@ -3,6 +3,9 @@
 // writes each field; each field names its symbol in Fossen (2021).
 #pragma once
 
+#include <cstdint>
+#include <limits>
+
 #include "glidekit/core/types.hpp"
 #include "glidekit/dynamics/state.hpp"
 #include "glidekit/ocean/profile.hpp"
@@ -30,6 +33,26 @@ struct Data {
   Matrix6 M_RB = Matrix6::Zero();  // eq. 3.44
   Matrix6 M_A = Matrix6::Zero();   // eq. 6.53
   Matrix6 M = Matrix6::Zero();     // M_RB + M_A
+
+  // mass_matrix's cache, keyed on (model, moving-mass travel and roll): while the moving mass
+  // does not move, r_mm, r_g, I_b and M_RB above are still those of the key and are not
+  // recomputed; from the second evaluation at the same key on, M(rho)^-1 is the factorisation
+  // below (mass_matrix.cpp), built once, instead of a fresh block solve at every evaluation.
+  struct MassCache {
+    const void* model = nullptr;  // the Model the key belongs to (its address and id)
+    std::uint64_t model_id = 0;
+    double x_m = std::numeric_limits<double>::quiet_NaN();       // key: moving-mass travel, m
+    double roll_rad = std::numeric_limits<double>::quiet_NaN();  // key: its roll, rad
+    bool factored = false;  // W and lambda below belong to the key
+    // M(rho) = M_RB + rho M_A' = L V (I + rho Lambda) V^T L^T with M_RB = L L^T and
+    // L^-1 M_A' L^-T = V Lambda V^T, so M(rho)^-1 = W diag(1 / (1 + rho lambda)) W^T,
+    // W = L^-T V: exact for every density, two 6x6 products per evaluation.
+    Matrix6 W = Matrix6::Zero();
+    Vector6 lambda = Vector6::Zero();
+    long long factorisations = 0;  // how many times W was built (tests, benchmarks)
+  };
+  MassCache mass_cache;
+  bool mass_factored = false;  // this evaluation solves with mass_cache.W (acceleration)
 
   // coriolis: (M_RB, M_A, nu_r) => C_RB(nu_r) nu_r, C_A(nu_r) nu_r
   Vector6 C_RB_nu_r = Vector6::Zero();  // eq. 3.60 (linear-velocity-independent form)

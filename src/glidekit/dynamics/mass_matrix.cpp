@@ -1,6 +1,8 @@
 // Mass stage: rigid-body mass matrix with the moving mass where it is, and the added mass.
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
+#include <atomic>
 
 #include "glidekit/core/error.hpp"
 #include "glidekit/dynamics/dynamics.hpp"
@@ -13,11 +15,33 @@ Matrix3 skew(const Vector3& a) noexcept {  // S(a), S(a) b = a x b (Fossen 2021,
   S << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;
   return S;
 }
+
+// The factorisation of M(rho) = M_RB + rho M_A' for every density at once (data.hpp): the
+// Cholesky factor L of M_RB (positive definite, Fossen 2021 eq. 3.44 with a positive inertia
+// about the CG), then the symmetric eigendecomposition of L^-1 M_A' L^-T = V Lambda V^T (the
+// generalized symmetric-definite eigenproblem M_A' w = lambda M_RB w, Golub & Van Loan 2013,
+// sec. 8.7.2), W = L^-T V. Fixed-size Eigen: no heap. Left unfactored (the block solve) if
+// M_RB is not positive definite.
+void factorise(const Model& m, const Matrix6& M_RB, Data::MassCache& c) noexcept {
+  const Eigen::LLT<Matrix6> llt(M_RB);
+  if (llt.info() != Eigen::Success) return;
+  const Matrix6 LiQ = llt.matrixL().solve(m.M_A_per_rho);     // L^-1 M_A'
+  Matrix6 C = llt.matrixL().solve(Matrix6(LiQ.transpose()));  // L^-1 M_A' L^-T
+  C = (0.5 * (C + C.transpose())).eval();                     // symmetric to rounding
+  const Eigen::SelfAdjointEigenSolver<Matrix6> es(C);
+  if (es.info() != Eigen::Success) return;
+  c.lambda = es.eigenvalues();
+  c.W = llt.matrixU().solve(es.eigenvectors());  // L^T W = V
+  c.factored = true;
+  ++c.factorisations;
+}
 }  // namespace
 
 void Model::finalize() {
   if (vehicle == nullptr || hydro == nullptr)
     throw InputError("dynamics model: a vehicle and a hydrodynamic model are required.");
+  static std::atomic<std::uint64_t> next_id{1};
+  id = next_id.fetch_add(1);
   // M_A is rho times geometric integrals (Fossen 2021, sec. 6.3); take it at 1000 kg/m^3.
   constexpr double kRhoRef = 1000.0;
   M_A_per_rho = hydro->added_mass(kRhoRef) / kRhoRef;
@@ -49,19 +73,34 @@ void Model::finalize() {
 }
 
 void mass_matrix(const Model& m, Data& d, const Inputs& u) noexcept {
-  const vehicle::Vehicle& v = *m.vehicle;
-  d.m = v.mass_kg();
-  // The moving mass at its current travel and roll sets the CG and the inertia (its motion
-  // relative to the hull is slow; that momentum is neglected).
-  d.r_mm = vehicle::moving_mass_position(v.moving_mass, u.moving_mass_x_m, u.moving_mass_roll_rad);
-  d.r_g = vehicle::center_of_gravity(v, d.r_mm);
-  d.I_b = vehicle::inertia_about_origin(v, d.r_mm);
-  // M_RB = [m I3, -m S(r_g); m S(r_g), I_b] about CO (Fossen 2021, eq. 3.44).
-  const Matrix3 mS = d.m * skew(d.r_g);
-  d.M_RB.topLeftCorner<3, 3>() = d.m * Matrix3::Identity();
-  d.M_RB.topRightCorner<3, 3>() = -mS;
-  d.M_RB.bottomLeftCorner<3, 3>() = mS;
-  d.M_RB.bottomRightCorner<3, 3>() = d.I_b;
+  Data::MassCache& c = d.mass_cache;
+  const bool same = c.model == &m && c.model_id == m.id && c.x_m == u.moving_mass_x_m &&
+                    c.roll_rad == u.moving_mass_roll_rad;
+  if (!same) {
+    const vehicle::Vehicle& v = *m.vehicle;
+    d.m = v.mass_kg();
+    // The moving mass at its current travel and roll sets the CG and the inertia (its motion
+    // relative to the hull is slow; that momentum is neglected).
+    d.r_mm =
+        vehicle::moving_mass_position(v.moving_mass, u.moving_mass_x_m, u.moving_mass_roll_rad);
+    d.r_g = vehicle::center_of_gravity(v, d.r_mm);
+    d.I_b = vehicle::inertia_about_origin(v, d.r_mm);
+    // M_RB = [m I3, -m S(r_g); m S(r_g), I_b] about CO (Fossen 2021, eq. 3.44).
+    const Matrix3 mS = d.m * skew(d.r_g);
+    d.M_RB.topLeftCorner<3, 3>() = d.m * Matrix3::Identity();
+    d.M_RB.topRightCorner<3, 3>() = -mS;
+    d.M_RB.bottomLeftCorner<3, 3>() = mS;
+    d.M_RB.bottomRightCorner<3, 3>() = d.I_b;
+    c.model = &m;
+    c.model_id = m.id;
+    c.x_m = u.moving_mass_x_m;
+    c.roll_rad = u.moving_mass_roll_rad;
+    c.factored = false;
+  } else if (!c.factored) {
+    // The moving mass stood still since the last evaluation: factorise once for this key.
+    factorise(m, d.M_RB, c);
+  }
+  d.mass_factored = c.factored;
   // M_A(rho) (eq. 6.53), proportional to the local density.
   d.M_A = d.water.density_kg_m3 * m.M_A_per_rho;
   d.M = d.M_RB + d.M_A;

@@ -4,6 +4,8 @@
 // field must outlive it. Nothing here changes during a run.
 #pragma once
 
+#include <cstdint>
+
 #include "glidekit/core/types.hpp"
 #include "glidekit/dynamics/water_table.hpp"
 #include "glidekit/hydro/hydro_model.hpp"
@@ -25,6 +27,10 @@ struct Model {
   /// Thruster axis and position (body frame); zero thrust when the vehicle has none.
   Vector3 thruster_axis = Vector3::UnitX();
   Vector3 thruster_r_m = Vector3::Zero();
+
+  /// Set by finalize(), different for every call: with the Model's address, the key of the
+  /// mass-matrix cache in dynamics::Data (a re-finalized or another model never reuses it).
+  std::uint64_t id = 0;
 
   /// Fill the derived fields above from vehicle and hydro; throws InputError when a pointer
   /// is missing or M_A is not symmetric.
