@@ -61,7 +61,20 @@ DragBuildup::DragBuildup(const vehicle::Vehicle& v, const DragOptions& opt)
     p.r_m = a.r_m;
     parts_.push_back(p);
   }
-  for (Part& p : parts_) p.log10_length = p.length_m > 0 ? std::log10(p.length_m) : 0.0;
+  for (Part& p : parts_) {
+    p.log10_length = p.length_m > 0 ? std::log10(p.length_m) : 0.0;
+    Term t;
+    t.kind = p.kind;
+    t.vertical = p.vertical;
+    t.log10_length_m2 = p.log10_length - 2.0;
+    t.coefficient = p.kind == Kind::induced     ? p.area_m2 * p.induced_k
+                    : p.kind == Kind::appendage ? p.area_m2
+                                                : p.factor * p.area_m2;
+    t.x_m = p.r_m.x();
+    t.y_m = p.r_m.y();
+    t.z_m = p.r_m.z();
+    terms_.push_back(t);
+  }
 }
 
 Vector6 DragBuildup::forces(const Vector6& nu_r, double rho, double nu,
@@ -74,35 +87,30 @@ Vector6 DragBuildup::forces(const Vector6& nu_r, double rho, double nu,
     return tau;
   }
   const double half_rho_uu = 0.5 * rho * u * std::abs(u);
-  // log10 Re = log10(V / nu) + log10 L = 0.5 log10(V^2 / nu^2) + log10 L: one log10 per call,
-  // no sqrt, whatever the part count.
-  const double lg_v_over_nu = 0.5 * std::log10(V2 / (nu * nu));
-  for (std::size_t i = 0; i < parts_.size(); ++i) {
-    const Part& p = parts_[i];
-    double fx = 0;
-    switch (p.kind) {
-      case Kind::hull:
-      case Kind::profile: {
-        // ITTC-1957 at the part's Reynolds number, held below Re_min.
-        const double a = std::max(lg_v_over_nu + p.log10_length, log10_min_re_) - 2.0;
-        const double cf = 0.075 / (a * a);
-        fx = -half_rho_uu * cf * p.factor * p.area_m2;
-        break;
-      }
-      case Kind::induced: {
-        // D_i = 1/2 rho S k_i u^2 w_s^2 / V^2 along -x sign(u) (header).
-        const double ws = p.vertical ? v + p.r_m.x() * r : w - p.r_m.x() * q;
-        fx = -half_rho_uu * p.area_m2 * p.induced_k * ws * ws / V2;
-        break;
-      }
-      case Kind::appendage:
-        fx = -half_rho_uu * p.area_m2;
-        break;
+  const double inv_V2 = 1.0 / V2;
+  // log10 Re = log10(V / nu) + log10 L = 0.5 log10(V^2 / nu^2) + log10 L: one logarithm per
+  // call, no sqrt, whatever the part count (log10 x = ln x / ln 10: glibc's log is the faster).
+  constexpr double kHalfInvLn10 = 0.5 / 2.302585092994045684;
+  const double lg_v_over_nu = kHalfInvLn10 * std::log(V2 / (nu * nu));
+  const double floor_m2 = log10_min_re_ - 2.0;
+  for (std::size_t i = 0; i < terms_.size(); ++i) {
+    const Term& p = terms_[i];
+    double fx;
+    if (p.kind == Kind::induced) {
+      // D_i = 1/2 rho S k_i u^2 w_s^2 / V^2 along -x sign(u) (header).
+      const double ws = p.vertical ? v + p.x_m * r : w - p.x_m * q;
+      fx = -half_rho_uu * p.coefficient * ws * ws * inv_V2;
+    } else if (p.kind == Kind::appendage) {
+      fx = -half_rho_uu * p.coefficient;
+    } else {
+      // Hull and profile: ITTC-1957 at the part's Reynolds number, held below Re_min.
+      const double a = std::max(lg_v_over_nu + p.log10_length_m2, floor_m2);
+      fx = -half_rho_uu * p.coefficient * (0.075 / (a * a));
     }
     tau(0) += fx;
     // Moment of a surge force at r: r x (fx, 0, 0) = (0, z fx, -y fx).
-    tau(4) += p.r_m.z() * fx;
-    tau(5) -= p.r_m.y() * fx;
+    tau(4) += p.z_m * fx;
+    tau(5) -= p.y_m * fx;
     if (part_x_n) part_x_n[i] = fx;
   }
   return tau;

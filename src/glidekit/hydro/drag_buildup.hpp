@@ -84,7 +84,18 @@ class DragBuildup {
   double frontal_area_m2() const { return frontal_area_m2_; }
 
  private:
+  // What forces() reads of each part, in the order of parts_, without the name (the loop then
+  // walks 48 bytes a part, not a Part's hundred): the products fixed per part precomputed.
+  struct Term {
+    Kind kind = Kind::hull;
+    bool vertical = false;
+    double log10_length_m2 = 0;        // log10(length_m) - 2 (ITTC-1957's log10 Re - 2)
+    double coefficient = 0;            // factor * area_m2 (hull, profile); area_m2 * induced_k
+                                       // (induced); area_m2 (appendage)
+    double x_m = 0, y_m = 0, z_m = 0;  // r_m
+  };
   std::vector<Part> parts_;
+  std::vector<Term> terms_;
   DragOptions opt_;
   double frontal_area_m2_ = 0;
   double log10_min_re_ = 4;

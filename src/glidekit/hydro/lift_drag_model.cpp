@@ -37,7 +37,8 @@ Vector6 LiftDragModel::forces(const Vector6& nu_r, double rho_kg_m3, double /*nu
   // beta = asin(v / V) = atan2(v, h) with h = |(u, w)|; their sines and cosines are the
   // velocity's direction cosines (no trigonometric calls): cos alpha = u/h, sin alpha = w/h,
   // cos beta = h/V, sin beta = v/V.
-  const double h = std::hypot(v(0), v(2));
+  const double h = std::sqrt(v(0) * v(0) + v(2) * v(2));  // |(u, w)| (no hypot: no overflow
+                                                          // at a glider's speeds)
   const double alpha = std::atan2(v(2), v(0));
   const double beta = std::atan2(v(1), h);
   const double ca = h > 0 ? v(0) / h : 1.0, sa = h > 0 ? v(2) / h : 0.0;
