@@ -64,13 +64,26 @@ int simulate(const Options& o) {
                      d.cycles.size());
       }
     };
-  const study::SimOutcome outcome = study::simulate(tree, ov, std::nullopt, show);
+  // The time series goes to its files while the run runs, a block of rows at a time
+  // (io::SimOutputStream): memory does not grow with the run's duration.
+  std::optional<io::SimOutputStream> stream;
+  study::RowSink sink;
+  sink.block_rows = io::kNetcdfChunkRows;
+  sink.drain = [&stream](const io::SimRun& run, sim::Data& data) {
+    if (!run.output.dir) return;
+    if (!stream) stream.emplace(*run.output.dir, run.output, run.model, data.columns);
+    stream->drain(data);
+  };
+  study::SimOutcome outcome = study::simulate(tree, ov, std::nullopt, show, sink);
   if (progress) std::fprintf(stderr, "\r%60s\r", "");
   const io::SimRun& r = outcome.run;
-  const sim::Data& d = outcome.data;
+  sim::Data& d = outcome.data;
   const sim::Summary& s = outcome.summary;
   std::vector<std::filesystem::path> written;
-  if (r.output.dir) written = io::write_sim_outputs(*r.output.dir, r.output, r.model, d, s);
+  if (r.output.dir) {
+    if (!stream) stream.emplace(*r.output.dir, r.output, r.model, d.columns);
+    written = stream->close(r.model, d, s);
+  }
 
   if (o.run.json) {
     print_json(io::summary_json(r.model, s));

@@ -9,6 +9,7 @@
 #include <cerrno>
 #include <cmath>
 #include <map>
+#include <optional>
 
 #include "glidekit/actuators/hotel.hpp"
 #include "glidekit/core/error.hpp"
@@ -198,18 +199,101 @@ void write_cycles_csv(const std::filesystem::path& path, const sim::Data& d) {
   f.commit();
 }
 
-void write_trajectory_netcdf(const std::filesystem::path& path, const sim::Model& m,
-                             const sim::Data& d) {
-  const std::filesystem::path tmp =
-      path.string() + ".tmp-" + std::to_string(static_cast<long>(::getpid()));
-  int nc = -1;
-  nc_check(nc_create(tmp.c_str(), NC_NETCDF4 | NC_CLOBBER, &nc), "create", tmp);
-  try {
-    const std::size_t n = d.columns.size(), rows = d.rows.size() / n;
+bool netcdf_column_is_double(const std::string& c) {
+  // time (2.6e6 s over 30 days: float32 would resolve 0.25 s), positions (north/east reach
+  // hundreds of km: float32 resolves centimetres to decimetres), latitude and longitude
+  // (float32: about 1 m), cumulative energies and the battery's charge (up to 1e7 J: float32
+  // resolves 1 J, less than a cycle's hotel energy changes between rows).
+  return c == "time_s" || c == "north_m" || c == "east_m" || c == "depth_m" ||
+         c == "latitude_deg" || c == "longitude_deg" || ends_with(c, "_j");
+}
+
+namespace {
+
+// trajectory.nc written in blocks of rows along an unlimited `obs` dimension: NetCDF-4
+// (HDF5), every variable chunked along obs (kNetcdfChunkRows) and compressed (shuffle +
+// deflate kNetcdfDeflateLevel), float64 or float32 per netcdf_column_is_double. Written under
+// a temporary name, fsync'ed and renamed on close().
+class TrajectoryNc {
+ public:
+  TrajectoryNc(std::filesystem::path path, const sim::Model& m,
+               const std::vector<std::string>& columns)
+      : path_(std::move(path)),
+        tmp_(path_.string() + ".tmp-" + std::to_string(static_cast<long>(::getpid()))),
+        columns_(columns),
+        vars_(columns.size(), -1) {
+    nc_check(nc_create(tmp_.c_str(), NC_NETCDF4 | NC_CLOBBER, &nc_), "create", tmp_);
+    try {
+      define(m);
+    } catch (...) {
+      abandon();
+      throw;
+    }
+  }
+  ~TrajectoryNc() { abandon(); }
+  TrajectoryNc(const TrajectoryNc&) = delete;
+  TrajectoryNc& operator=(const TrajectoryNc&) = delete;
+
+  /// Appends `n_rows` row-major rows of columns_.size() values.
+  void append(const double* rows, std::size_t n_rows) {
+    if (n_rows == 0) return;
+    const std::size_t n = columns_.size();
+    col_.resize(n_rows);
+    const std::size_t start = written_;
+    for (std::size_t k = 0; k < n; ++k) {
+      for (std::size_t i = 0; i < n_rows; ++i) col_[i] = rows[i * n + k];
+      checked(nc_put_vara_double(nc_, vars_[k], &start, &n_rows, col_.data()), columns_[k]);
+    }
+    written_ += n_rows;
+  }
+
+  void close() {
+    const int closed = nc_close(nc_);
+    nc_ = -1;
+    nc_check(closed, "close", tmp_);
+    // NetCDF does not fsync: the file's data reach the disk before the rename does.
+    const int fd = ::open(tmp_.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0 || ::fsync(fd) != 0) {
+      const int err = errno;
+      if (fd >= 0) ::close(fd);
+      abandon();
+      throw RunError(write_error_message(tmp_, err));
+    }
+    ::close(fd);
+    std::error_code ec;
+    std::filesystem::rename(tmp_, path_, ec);
+    if (ec) {
+      abandon();
+      throw RunError("renaming " + tmp_.string() + " to " + path_.string() + ": " + ec.message());
+    }
+    renamed_ = true;
+  }
+
+ private:
+  void checked(int status, const std::string& what) {
+    if (status == NC_NOERR) return;
+    try {
+      nc_check(status, what, tmp_);
+    } catch (...) {
+      abandon();
+      throw;
+    }
+  }
+
+  void abandon() noexcept {
+    if (nc_ >= 0) nc_close(nc_);
+    nc_ = -1;
+    if (!renamed_) {
+      std::error_code ec;
+      std::filesystem::remove(tmp_, ec);
+    }
+  }
+
+  void define(const sim::Model& m) {
     int dim = -1;
-    nc_check(nc_def_dim(nc, "obs", rows, &dim), "dimension obs", tmp);
+    nc_check(nc_def_dim(nc_, "obs", NC_UNLIMITED, &dim), "dimension obs", tmp_);
     auto text = [&](int var, const char* key, const std::string& value) {
-      nc_check(nc_put_att_text(nc, var, key, value.size(), value.c_str()), key, tmp);
+      nc_check(nc_put_att_text(nc_, var, key, value.size(), value.c_str()), key, tmp_);
     };
     text(NC_GLOBAL, "Conventions", "CF-1.8");
     text(NC_GLOBAL, "featureType", "trajectory");
@@ -231,63 +315,138 @@ void write_trajectory_netcdf(const std::filesystem::path& path, const sim::Model
                : std::string("time is elapsed time since the start of the run; the run's start "
                              "is placed at the reference epoch 2000-01-01."));
     int traj = -1;
-    nc_check(nc_def_var(nc, "trajectory", NC_INT, 0, nullptr, &traj), "trajectory", tmp);
+    nc_check(nc_def_var(nc_, "trajectory", NC_INT, 0, nullptr, &traj), "trajectory", tmp_);
     text(traj, "cf_role", "trajectory_id");
     text(traj, "long_name", "trajectory identifier");
-    std::vector<int> vars(n, -1);
-    std::string coords = "time_s latitude_deg longitude_deg depth_m";
-    for (std::size_t k = 0; k < n; ++k) {
-      const std::string& c = d.columns[k];
-      nc_check(nc_def_var(nc, c.c_str(), NC_DOUBLE, 1, &dim, &vars[k]), c, tmp);
-      text(vars[k], "units", c == "time_s" ? time_units : column_units(c));
+    const std::string coords = "time_s latitude_deg longitude_deg depth_m";
+    for (std::size_t k = 0; k < columns_.size(); ++k) {
+      const std::string& c = columns_[k];
+      const nc_type type = netcdf_column_is_double(c) ? NC_DOUBLE : NC_FLOAT;
+      nc_check(nc_def_var(nc_, c.c_str(), type, 1, &dim, &vars_[k]), c, tmp_);
+      const std::size_t chunk = kNetcdfChunkRows;
+      nc_check(nc_def_var_chunking(nc_, vars_[k], NC_CHUNKED, &chunk), c + " chunking", tmp_);
+      nc_check(nc_def_var_deflate(nc_, vars_[k], 1, 1, kNetcdfDeflateLevel), c + " deflate", tmp_);
+      text(vars_[k], "units", c == "time_s" ? time_units : column_units(c));
       const auto it = cf_names().find(c);
       if (it != cf_names().end()) {
-        text(vars[k], "standard_name", it->second.standard_name);
-        text(vars[k], "long_name", it->second.long_name);
+        text(vars_[k], "standard_name", it->second.standard_name);
+        text(vars_[k], "long_name", it->second.long_name);
       } else {
-        text(vars[k], "long_name", c);
+        text(vars_[k], "long_name", c);
       }
-      if (c == "depth_m") text(vars[k], "positive", "down");
-      if (c == "time_s") text(vars[k], "axis", "T");
+      if (c == "depth_m") text(vars_[k], "positive", "down");
+      if (c == "time_s") text(vars_[k], "axis", "T");
       if (c == "phase") {
         // CF flags (CF conventions sec. 3.5): the values of actuators::Phase, named.
-        const std::vector<double> values = {0.0, 1.0, 2.0};
+        const std::vector<float> values = {0.0f, 1.0f, 2.0f};
         nc_check(
-            nc_put_att_double(nc, vars[k], "flag_values", NC_DOUBLE, values.size(), values.data()),
-            "flag_values", tmp);
-        text(vars[k], "flag_meanings", phase_flag_meanings());
+            nc_put_att_float(nc_, vars_[k], "flag_values", NC_FLOAT, values.size(), values.data()),
+            "flag_values", tmp_);
+        text(vars_[k], "flag_meanings", phase_flag_meanings());
       }
       if (c != "time_s" && c != "latitude_deg" && c != "longitude_deg" && c != "depth_m")
-        text(vars[k], "coordinates", coords);
+        text(vars_[k], "coordinates", coords);
     }
-    nc_check(nc_enddef(nc), "enddef", tmp);
+    nc_check(nc_enddef(nc_), "enddef", tmp_);
     const int id = 1;
-    nc_check(nc_put_var_int(nc, traj, &id), "trajectory", tmp);
-    std::vector<double> col(rows);
-    for (std::size_t k = 0; k < n; ++k) {
-      for (std::size_t i = 0; i < rows; ++i) col[i] = d.rows[i * n + k];
-      nc_check(nc_put_var_double(nc, vars[k], col.data()), d.columns[k], tmp);
-    }
-    const int closed = nc_close(nc);
-    nc = -1;
-    nc_check(closed, "close", tmp);
-    // NetCDF does not fsync: the file's data reach the disk before the rename does.
-    const int fd = ::open(tmp.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0 || ::fsync(fd) != 0) {
-      const int err = errno;
-      if (fd >= 0) ::close(fd);
-      throw RunError(write_error_message(tmp, err));
-    }
-    ::close(fd);
-  } catch (...) {
-    if (nc >= 0) nc_close(nc);
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
-    throw;
+    nc_check(nc_put_var_int(nc_, traj, &id), "trajectory", tmp_);
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw RunError("renaming " + tmp.string() + " to " + path.string() + ": " + ec.message());
+
+  std::filesystem::path path_, tmp_;
+  std::vector<std::string> columns_;
+  std::vector<int> vars_;
+  std::vector<double> col_;
+  std::size_t written_ = 0;
+  int nc_ = -1;
+  bool renamed_ = false;
+};
+
+}  // namespace
+
+void write_trajectory_netcdf(const std::filesystem::path& path, const sim::Model& m,
+                             const sim::Data& d) {
+  TrajectoryNc nc(path, m, d.columns);
+  nc.append(d.rows.data(), d.rows.size() / d.columns.size());
+  nc.close();
+}
+
+struct SimOutputStream::Impl {
+  Impl(const std::filesystem::path& dir_, const OutputSettings& o_, const sim::Model& m,
+       const std::vector<std::string>& columns)
+      : set(dir_, sim_output_names()), dir(dir_), o(o_), n(columns.size()) {
+    if (o.time_series_csv) {
+      csv.emplace(set.temp_file("time_series.csv"));
+      csv_writer.emplace(csv->stream(), columns);
+      row.resize(n);
+    }
+    if (o.netcdf) nc.emplace(set.temp_file("trajectory.nc"), m, columns);
+  }
+  // Writes rows [0, k) of d.rows and removes them.
+  void write(sim::Data& d, std::size_t k) {
+    if (k == 0) return;
+    if (csv_writer) {
+      for (std::size_t i = 0; i < k; ++i) {
+        std::copy(d.rows.begin() + static_cast<std::ptrdiff_t>(i * n),
+                  d.rows.begin() + static_cast<std::ptrdiff_t>((i + 1) * n), row.begin());
+        csv_writer->row(row);
+      }
+    }
+    if (nc) nc->append(d.rows.data(), k);
+    d.rows.erase(d.rows.begin(), d.rows.begin() + static_cast<std::ptrdiff_t>(k * n));
+    written += k;
+  }
+  OutputDir set;
+  std::filesystem::path dir;  // as given (the paths close() returns)
+  OutputSettings o;
+  std::size_t n;
+  std::optional<AtomicFile> csv;
+  std::optional<CsvWriter> csv_writer;
+  std::optional<TrajectoryNc> nc;
+  std::vector<double> row;
+  std::size_t written = 0;
+};
+
+SimOutputStream::SimOutputStream(const std::filesystem::path& dir, const OutputSettings& o,
+                                 const sim::Model& m, const std::vector<std::string>& columns)
+    : impl_(std::make_unique<Impl>(dir, o, m, columns)) {}
+
+SimOutputStream::~SimOutputStream() = default;
+
+std::size_t SimOutputStream::rows_written() const {
+  return impl_->written;
+}
+
+void SimOutputStream::drain(sim::Data& d) {
+  const std::size_t rows = impl_->n > 0 ? d.rows.size() / impl_->n : 0;
+  if (rows > 1) impl_->write(d, rows - 1);
+}
+
+std::vector<std::filesystem::path> SimOutputStream::close(const sim::Model& m, sim::Data& d,
+                                                          const sim::Summary& s) {
+  Impl& im = *impl_;
+  im.write(d, im.n > 0 ? d.rows.size() / im.n : 0);
+  const std::filesystem::path& dir = im.dir;
+  std::vector<std::filesystem::path> written;
+  // The order of write_sim_outputs.
+  if (im.csv) {
+    im.csv_writer.reset();
+    im.csv->commit();
+    written.push_back(dir / "time_series.csv");
+  }
+  if (im.o.cycles_csv) {
+    write_cycles_csv(im.set.temp_file("cycles.csv"), d);
+    written.push_back(dir / "cycles.csv");
+  }
+  if (im.nc) {
+    im.nc->close();
+    written.push_back(dir / "trajectory.nc");
+  }
+  if (im.o.summary_json) {
+    write_json_atomic(im.set.temp_file("summary.json"), summary_json(m, s));
+    written.push_back(dir / "summary.json");
+  }
+  im.set.commit();
+  return written;
 }
 
 std::vector<std::filesystem::path> write_sim_outputs(const std::filesystem::path& dir,

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <vector>
 
@@ -27,6 +28,46 @@ void write_time_series_csv(const std::filesystem::path& path, const sim::Data& d
 void write_cycles_csv(const std::filesystem::path& path, const sim::Data& d);
 void write_trajectory_netcdf(const std::filesystem::path& path, const sim::Model& m,
                              const sim::Data& d);
+
+/// NetCDF storage of a time-series column (trajectory.nc): float64 where float32's 24-bit
+/// significand would lose resolution the column needs (time, positions, latitude and longitude,
+/// cumulative energies and the battery's charge), float32 for the rest (angles, speeds, powers,
+/// water properties, actuator positions and the small integers phase and cycles_completed).
+bool netcdf_column_is_double(const std::string& column);
+
+/// Chunk length (rows) of trajectory.nc's variables along its unlimited `obs` dimension, and
+/// the deflate level (with the shuffle filter) they are compressed with.
+inline constexpr std::size_t kNetcdfChunkRows = 4096;
+inline constexpr int kNetcdfDeflateLevel = 4;
+
+/// The outputs of one run written while it runs (`glidekit simulate`): time_series.csv and
+/// trajectory.nc take the rows in blocks (drain), so the run's memory does not grow with its
+/// duration; cycles.csv and summary.json are written by close(). The files are the same bytes
+/// (CSV) and values (NetCDF) as write_sim_outputs gives for the whole buffered run.
+class SimOutputStream {
+ public:
+  /// Creates the temporary output folder and opens the enabled time-series files (`m` is read
+  /// here only, for trajectory.nc's attributes).
+  SimOutputStream(const std::filesystem::path& dir, const OutputSettings& o, const sim::Model& m,
+                  const std::vector<std::string>& columns);
+  ~SimOutputStream();  // an unclosed stream leaves nothing behind
+  SimOutputStream(const SimOutputStream&) = delete;
+  SimOutputStream& operator=(const SimOutputStream&) = delete;
+
+  /// Writes every complete row of d.rows but the last (sim::finish may replace it) and removes
+  /// them from d.rows.
+  void drain(sim::Data& d);
+  /// Writes the remaining rows, cycles.csv and summary.json and swaps the folder into place.
+  /// Returns the paths written, as write_sim_outputs does.
+  std::vector<std::filesystem::path> close(const sim::Model& m, sim::Data& d,
+                                           const sim::Summary& s);
+  /// Rows written to the time-series files so far.
+  std::size_t rows_written() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 /// The files write_sim_outputs may put into its folder (a folder holding others is refused).
 const std::vector<std::string>& sim_output_names();

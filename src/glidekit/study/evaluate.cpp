@@ -1,5 +1,6 @@
 #include "glidekit/study/evaluate.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "glidekit/analysis/steady_glide.hpp"
@@ -9,7 +10,7 @@
 namespace glidekit::study {
 
 SimOutcome simulate(const io::RunTree& run, const io::SimOverrides& overrides,
-                    std::optional<bool> record, const Progress& progress) {
+                    std::optional<bool> record, const Progress& progress, const RowSink& sink) {
   SimOutcome o{io::read_sim_run(run, overrides), {}, {}};
   if (record)
     o.run.model.settings.record = *record;
@@ -17,8 +18,17 @@ SimOutcome simulate(const io::RunTree& run, const io::SimOverrides& overrides,
     o.run.model.settings.record =
         o.run.output.dir && (o.run.output.time_series_csv || o.run.output.netcdf);
   sim::init(o.run.model, o.data);
-  while (sim::tick(o.run.model, o.data))
+  const bool streamed = sink.drain && o.run.model.settings.record;
+  const std::size_t limit = (std::max<std::size_t>(sink.block_rows, 1) + 1) * o.data.columns.size();
+  if (streamed) {
+    // Streamed: the buffer holds one block, not the whole run that sim::init reserved for.
+    o.data.rows.shrink_to_fit();
+    o.data.rows.reserve(limit + o.data.columns.size());
+  }
+  while (sim::tick(o.run.model, o.data)) {
     if (progress && (o.data.ticks & 1023) == 0) progress(o.data);
+    if (streamed && o.data.rows.size() >= limit) sink.drain(o.run, o.data);
+  }
   sim::finish(o.run.model, o.data);
   o.summary = sim::summarize(o.run.model, o.data);
   return o;

@@ -23,9 +23,19 @@ struct SimOutcome {
 /// Called every ~1000 controller ticks with the data so far (progress display).
 using Progress = std::function<void(const sim::Data&)>;
 
-/// (run, overrides) => the simulated flight. `record` keeps the time series in memory.
+/// Takes the recorded rows while the run runs (a streaming writer, io::SimOutputStream): `drain`
+/// is called with the run and its data whenever block_rows + 1 rows are buffered, and removes
+/// rows from data.rows, so the buffer never holds much more than block_rows + 1 rows.
+struct RowSink {
+  std::size_t block_rows = 4096;
+  std::function<void(const io::SimRun&, sim::Data&)> drain;
+};
+
+/// (run, overrides) => the simulated flight. `record` keeps the time series in memory (all of
+/// it, or with a `sink` what the sink has not taken yet: the rows after its last drain).
 SimOutcome simulate(const io::RunTree& run, const io::SimOverrides& overrides = {},
-                    std::optional<bool> record = std::nullopt, const Progress& progress = {});
+                    std::optional<bool> record = std::nullopt, const Progress& progress = {},
+                    const RowSink& sink = {});
 
 /// A sweep case from a simulation: the summary metrics; a failed run is infeasible with its
 /// end reason.
