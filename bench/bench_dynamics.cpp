@@ -34,11 +34,34 @@ const io::SimRun& slocum_run() {
   return r;
 }
 
-/// Benchmark argument 0: the default run (east-sea-60kg, prestero); 1: slocum-like (lift-drag).
+/// slocum-g2 (lift-drag, calibrated on a real Slocum record) in east-sea-summer on the default
+/// mission, re-ballasted for ocean water as its file gives (tests/cli/test_flight_3d.cpp).
+const io::SimRun& slocum_g2_run() {
+  static const io::SimRun r = [] {
+    io::SimRun run = io::read_sim_run(io::load_run_text(
+        "vehicle: {builtin: slocum-g2}\nocean: {builtin: east-sea-summer}\n"
+        "mission: {builtin: default}\n",
+        "<bench>", {"vehicle.hull.displaced_volume_m3=0.06830", "mission.yoyo.cycles=1"}));
+    run.model.settings.record = false;
+    return run;
+  }();
+  return r;
+}
+
+/// Benchmark argument 0: the default run (east-sea-60kg, prestero); 1: slocum-like (lift-drag);
+/// 2: slocum-g2 (lift-drag).
 const sim::Model& model_for(benchmark::State& st) {
-  const bool slocum = st.range(0) == 1;
-  st.SetLabel(slocum ? "slocum-like" : "east-sea-60kg");
-  return slocum ? slocum_run().model : default_run().model;
+  switch (st.range(0)) {
+    case 1:
+      st.SetLabel("slocum-like");
+      return slocum_run().model;
+    case 2:
+      st.SetLabel("slocum-g2");
+      return slocum_g2_run().model;
+    default:
+      st.SetLabel("east-sea-60kg");
+      return default_run().model;
+  }
 }
 
 /// A state in mid-dive, after 300 s of the run.
@@ -61,7 +84,23 @@ void BM_Rhs(benchmark::State& st) {
     benchmark::ClobberMemory();
   }
 }
-BENCHMARK(BM_Rhs)->Arg(0)->Arg(1);
+BENCHMARK(BM_Rhs)->Arg(0)->Arg(1)->Arg(2);
+
+/// BM_Rhs with the mass-matrix cache invalidated before every evaluation: the moving mass
+/// moving, or the code before the cache (r_g, I_b, M_RB and the block solve at each call).
+void BM_RhsNoMassCache(benchmark::State& st) {
+  const sim::Model& m = model_for(st);
+  sim::Data d = mid_dive(m);
+  const dynamics::Inputs u = sim::inputs_at(m, d, d.t_s);
+  dynamics::StateVector xdot;
+  for (auto _ : st) {
+    d.dyn.mass_cache.model = nullptr;
+    dynamics::rhs(m.dyn, d.dyn, d.t_s, d.x, u, xdot);
+    benchmark::DoNotOptimize(xdot.data());
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_RhsNoMassCache)->Arg(0)->Arg(1)->Arg(2);
 
 void BM_Rk4Step(benchmark::State& st) {
   const sim::Model& m = model_for(st);
@@ -76,7 +115,7 @@ void BM_Rk4Step(benchmark::State& st) {
     benchmark::DoNotOptimize(d.x.data());
   }
 }
-BENCHMARK(BM_Rk4Step)->Arg(0)->Arg(1);
+BENCHMARK(BM_Rk4Step)->Arg(0)->Arg(1)->Arg(2);
 
 void BM_YoyoCycle(benchmark::State& st) {
   sim::Model m = model_for(st);
@@ -89,12 +128,16 @@ void BM_YoyoCycle(benchmark::State& st) {
     st.counters["cycles"] = static_cast<double>(d.cycles.size());
   }
 }
-BENCHMARK(BM_YoyoCycle)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_YoyoCycle)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
-void BM_Mission30Days(benchmark::State& st) {
+/// A mission of range(1) days (1, 10, 30), unlimited cycles, no recording. Counters: the
+/// cycles, RK4 steps, simulated days, and the share of right-hand-side evaluations that solved
+/// with the cached mass-matrix factorisation (the moving mass standing still) and how many
+/// factorisations were built.
+void BM_Mission(benchmark::State& st) {
   sim::Model m = model_for(st);
   m.control.yoyo.cycles = 0;  // unlimited
-  m.settings.duration_s = 30 * 86400.0;
+  m.settings.duration_s = static_cast<double>(st.range(1)) * 86400.0;
   // The whole 30 days: east-sea-60kg's battery lasts 28 days, so give it twice the pack.
   m.actuators.battery.capacity_j *= 2;
   for (auto _ : st) {
@@ -104,8 +147,32 @@ void BM_Mission30Days(benchmark::State& st) {
     st.counters["cycles"] = static_cast<double>(d.cycles.size());
     st.counters["steps"] = static_cast<double>(d.steps);
     st.counters["sim_days"] = d.t_s / 86400.0;
+    st.counters["factorisations"] = static_cast<double>(d.dyn.mass_cache.factorisations);
   }
 }
-BENCHMARK(BM_Mission30Days)->Arg(0)->Arg(1)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_Mission)
+    ->ArgsProduct({{0, 1, 2}, {1, 10, 30}})
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
+
+/// The share of right-hand-side evaluations in one yo-yo cycle that used the cached
+/// factorisation (the moving mass did not move since the previous evaluation).
+void BM_MassCacheHits(benchmark::State& st) {
+  const sim::Model& m = model_for(st);
+  long long hits = 0, evals = 0;
+  for (auto _ : st) {
+    sim::Data d;
+    sim::init(m, d);
+    hits = evals = 0;
+    while (sim::tick(m, d)) {
+      // One evaluation at the tick's state tells whether the cache is in use there.
+      ++evals;
+      hits += d.dyn.mass_factored ? 1 : 0;
+    }
+  }
+  st.counters["ticks_on_cache"] =
+      evals > 0 ? static_cast<double>(hits) / static_cast<double>(evals) : 0.0;
+}
+BENCHMARK(BM_MassCacheHits)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace

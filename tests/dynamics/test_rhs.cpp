@@ -271,15 +271,21 @@ TEST(MassMatrix, CachedFactorisationMatchesAFreshSolveAsTheMovingMassMoves) {
     u.moving_mass_x_m = x_mm;
     u.moving_mass_roll_rad = roll;
     u.engine_volume_m3 = 1e-4;
-    for (int k = 0; k < 4; ++k) {
+    for (int k = 0; k < 60; ++k) {
       const StateVector x = random_state(rng);
       StateVector cached, fresh;
       rhs(f.m, f.d, 0.0, x, u, cached);  // the same Data throughout: the cache
       Data d0;
       rhs(f.m, d0, 0.0, x, u, fresh);  // a fresh Data: the block solve
       EXPECT_FALSE(d0.mass_factored);
-      // The first evaluation at a new key solves fresh; from the second on, the cache.
-      EXPECT_EQ(f.d.mass_factored, k > 0) << x_mm << " " << roll << " " << k;
+      // The first evaluations at a new key solve fresh; once the mass has stood still for
+      // a few ticks' evaluations (48), the cache.
+      if (k == 0) {
+        EXPECT_FALSE(f.d.mass_factored) << x_mm << " " << roll;
+      }
+      if (k == 59) {
+        EXPECT_TRUE(f.d.mass_factored) << x_mm << " " << roll;
+      }
       for (int i = 0; i < kStateSize; ++i)
         EXPECT_NEAR(cached[i], fresh[i], 1e-12 * (1.0 + std::abs(fresh[i])))
             << "x_mm " << x_mm << " roll " << roll << " component " << i;

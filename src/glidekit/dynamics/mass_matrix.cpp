@@ -16,6 +16,10 @@ Matrix3 skew(const Vector3& a) noexcept {  // S(a), S(a) b = a x b (Fossen 2021,
   return S;
 }
 
+// Evaluations at one key before the factorisation is built: three controller ticks of four RK4
+// steps (16 evaluations a tick at the default step).
+constexpr double kFactoriseAfter = 48;
+
 // The factorisation of M(rho) = M_RB + rho M_A' for every density at once (data.hpp): the
 // Cholesky factor L of M_RB (positive definite, Fossen 2021 eq. 3.44 with a positive inertia
 // about the CG), then the symmetric eigendecomposition of L^-1 M_A' L^-T = V Lambda V^T (the
@@ -96,9 +100,16 @@ void mass_matrix(const Model& m, Data& d, const Inputs& u) noexcept {
     c.x_m = u.moving_mass_x_m;
     c.roll_rad = u.moving_mass_roll_rad;
     c.factored = false;
+    c.W(0, 0) = 0.0;  // evaluations at this key so far (see below)
   } else if (!c.factored) {
-    // The moving mass stood still since the last evaluation: factorise once for this key.
-    factorise(m, d.M_RB, c);
+    // The moving mass stands still: factorise once for this key, but only after
+    // kFactoriseAfter evaluations at it. A factorisation costs about as much as the cache saves
+    // in 50 evaluations, and the pitch controller moves the mass at most ticks (a day of
+    // east-sea-60kg built 51,000 factorisations for 86,400 ticks when every second evaluation
+    // at a key factorised). While unfactored, W(0, 0) counts those evaluations (W is not read
+    // until factorise() fills it).
+    c.W(0, 0) += 1.0;
+    if (c.W(0, 0) >= kFactoriseAfter) factorise(m, d.M_RB, c);
   }
   d.mass_factored = c.factored;
   // M_A(rho) (eq. 6.53), proportional to the local density.

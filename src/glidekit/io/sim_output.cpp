@@ -326,6 +326,11 @@ class TrajectoryNc {
       const std::size_t chunk = kNetcdfChunkRows;
       nc_check(nc_def_var_chunking(nc_, vars_[k], NC_CHUNKED, &chunk), c + " chunking", tmp_);
       nc_check(nc_def_var_deflate(nc_, vars_[k], 1, 1, kNetcdfDeflateLevel), c + " deflate", tmp_);
+      // A chunk cache of two chunks per variable: the blocks are appended whole and never read
+      // back, and NetCDF's default (16 MB a variable) would keep every written chunk, growing
+      // the memory with the run's duration.
+      nc_check(nc_set_var_chunk_cache(nc_, vars_[k], 2 * chunk * sizeof(double), 2, 1.0f),
+               c + " chunk cache", tmp_);
       text(vars_[k], "units", c == "time_s" ? time_units : column_units(c));
       const auto it = cf_names().find(c);
       if (it != cf_names().end()) {
