@@ -36,8 +36,8 @@ struct Data {
 
   // mass_matrix's cache, keyed on (model, moving-mass travel and roll): while the moving mass
   // does not move, r_mm, r_g, I_b and M_RB above are still those of the key and are not
-  // recomputed; from the second evaluation at the same key on, M(rho)^-1 is the factorisation
-  // below (mass_matrix.cpp), built once, instead of a fresh block solve at every evaluation.
+  // recomputed; after 48 evaluations at the same key (mass_matrix.cpp), M(rho)^-1 is the
+  // factorisation below, built once, instead of a fresh block solve at every evaluation.
   struct MassCache {
     const void* model = nullptr;  // the Model the key belongs to (its address and id)
     std::uint64_t model_id = 0;
@@ -47,7 +47,7 @@ struct Data {
     // M(rho) = M_RB + rho M_A' = L V (I + rho Lambda) V^T L^T with M_RB = L L^T and
     // L^-1 M_A' L^-T = V Lambda V^T, so M(rho)^-1 = W diag(1 / (1 + rho lambda)) W^T,
     // W = L^-T V: exact for every density, two 6x6 products per evaluation.
-    Matrix6 W = Matrix6::Zero();
+    Matrix6 W = Matrix6::Zero();  // until factored, W(0, 0) counts the evaluations at the key
     Vector6 lambda = Vector6::Zero();
     long long factorisations = 0;  // how many times W was built (tests, benchmarks)
   };
