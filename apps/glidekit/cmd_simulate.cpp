@@ -68,19 +68,33 @@ int simulate(const Options& o) {
                      d.cycles.size());
       }
     };
-  // The OG1 file is written from the recorded time series: keep it when one is asked for.
+  // The time series goes to its files while the run runs, a block of rows at a time
+  // (io::SimOutputStream): memory does not grow with the run's duration. The OG1 file is
+  // written from the whole recorded series: with --og1 the rows stay in memory.
+  std::optional<io::SimOutputStream> stream;
+  study::RowSink sink;
+  sink.block_rows = io::kNetcdfChunkRows;
+  if (o.og1.empty())
+    sink.drain = [&stream](const io::SimRun& run, sim::Data& data) {
+      if (!run.output.dir) return;
+      if (!stream) stream.emplace(*run.output.dir, run.output, run.model, data.columns);
+      stream->drain(data);
+    };
   const std::optional<bool> record = o.og1.empty() ? std::nullopt : std::optional<bool>(true);
-  const study::SimOutcome outcome = study::simulate(tree, ov, record, show);
+  study::SimOutcome outcome = study::simulate(tree, ov, record, show, sink);
   if (progress) std::fprintf(stderr, "\r%60s\r", "");
   const io::SimRun& r = outcome.run;
-  const sim::Data& d = outcome.data;
+  sim::Data& d = outcome.data;
   const sim::Summary& s = outcome.summary;
   std::vector<std::filesystem::path> written;
-  if (r.output.dir)
-    written = io::write_sim_outputs(*r.output.dir, r.output, r.model, d, s, outcome.end);
   if (!o.og1.empty()) {
     io::write_og1_netcdf(o.og1, r.model, d);
     written.emplace_back(o.og1);
+  }
+  if (r.output.dir) {
+    if (!stream) stream.emplace(*r.output.dir, r.output, r.model, d.columns);
+    const std::vector<std::filesystem::path> set = stream->close(r.model, d, s, outcome.end);
+    written.insert(written.begin(), set.begin(), set.end());
   }
 
   if (o.run.json) {
