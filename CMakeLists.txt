@@ -24,10 +24,17 @@ else()
   set(_glidekit_full_build_default ON)
 endif()
 option(GLIDEKIT_UNITY "Unity build (CMAKE_UNITY_BUILD)" ${_glidekit_full_build_default})
-option(GLIDEKIT_PCH "Precompile the heavy third-party headers" ${_glidekit_full_build_default})
+# The PCH is OFF by default: on top of the unity build it was measured neutral (+12 % and -7 %
+# CPU on two libraries, docs/performance.md "CI time"), and it adds a way for a build to fail.
+option(GLIDEKIT_PCH "Precompile the heavy third-party headers" OFF)
 if(GLIDEKIT_UNITY AND NOT DEFINED CMAKE_UNITY_BUILD)
   set(CMAKE_UNITY_BUILD ON)
   set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+  # In a unity source every .cpp is an #included file, so GCC's -Wsubobject-linkage ("a type
+  # defined in a header has a field whose type uses the anonymous namespace") fires on a .cpp's
+  # own private class holding its own file-local types (io/sim_output.cpp's stream). It cannot
+  # fire in a per-file build, which keeps checking it.
+  add_compile_options(-Wno-subobject-linkage)
 endif()
 
 include(GNUInstallDirs)

@@ -57,7 +57,9 @@ TEST(CliConfigInput, OversizedValuesAreRefusedPromptly) {
 
 TEST(CliConfigInput, FiniteValuesThatOverflowAreRefused) {
   // Before: a capacity of inf J; a tick of 1e300 s and "-nan m/s" on stdout.
-  expect_refused("simulate --set vehicle.battery.capacity_wh=1e306", "vehicle.battery.capacity_wh");
+  // (slocum-g2: a battery given by its energy; east-sea-60kg's is made of cells, each bounded.)
+  expect_refused("simulate --vehicle slocum-g2 --set vehicle.battery.capacity_wh=1e306",
+                 "vehicle.battery.capacity_wh");
   expect_refused("simulate --set simulation.controller_rate_hz=1e-300",
                  "simulation.controller_rate_hz: expected a number from 0.01 to 100");
 }

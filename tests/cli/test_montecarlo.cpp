@@ -15,7 +15,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scratch(const std::string& name) {
+fs::path mc_scratch(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("glidekit-mc-cli-" + std::to_string(getpid()));
   fs::create_directories(d);
   return d / name;
@@ -49,14 +49,14 @@ const char* kSteady =
     "east-sea-winter]}\n";
 
 fs::path write_run(const std::string& name, const std::string& text) {
-  const fs::path p = scratch(name);
+  const fs::path p = mc_scratch(name);
   std::ofstream(p) << text;
   return p;
 }
 
 TEST(CliMonteCarlo, SameSeedSameRowsForOneAndTwoJobsOtherSeedOtherRows) {
   const fs::path run = write_run("steady.yaml", kSteady);
-  const fs::path a = scratch("one.csv"), b = scratch("two.csv"), s8 = scratch("seed8.csv");
+  const fs::path a = mc_scratch("one.csv"), b = mc_scratch("two.csv"), s8 = mc_scratch("seed8.csv");
   const CliResult r1 =
       run_glidekit("montecarlo '" + run.string() + "' --jobs 1 --out '" + a.string() + "'");
   ASSERT_EQ(r1.exit_code, 0) << r1.err;
@@ -94,7 +94,7 @@ TEST(CliMonteCarlo, SameSeedSameRowsForOneAndTwoJobsOtherSeedOtherRows) {
 
 TEST(CliMonteCarlo, JsonSummaryPercentilesAreTheRowsPercentiles) {
   const fs::path run = write_run("json.yaml", kSteady);
-  const fs::path out = scratch("json.csv");
+  const fs::path out = mc_scratch("json.csv");
   const CliResult r =
       run_glidekit("montecarlo '" + run.string() + "' --json --out '" + out.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -139,7 +139,7 @@ TEST(CliMonteCarlo, SimulateEvaluatorGivesEnduranceRangeAndEnergyPerKm) {
                                  "  inputs:\n"
                                  "    vehicle.buoyancy_engine.range_m3: {distribution: normal, "
                                  "mean: 0.0006, std: 0.00003}\n");
-  const fs::path out = scratch("sim.csv");
+  const fs::path out = mc_scratch("sim.csv");
   const CliResult r = run_glidekit("montecarlo '" + run.string() + "' --cycles 2 --json --out '" +
                                    out.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -166,7 +166,7 @@ TEST(CliMonteCarlo, SimulateEvaluatorGivesEnduranceRangeAndEnergyPerKm) {
 
 TEST(CliMonteCarlo, ResumeRunsOnlyTheMissingSamples) {
   const fs::path run = write_run("resume.yaml", kSteady);
-  const fs::path out = scratch("resume.csv"), ref = scratch("resume-ref.csv");
+  const fs::path out = mc_scratch("resume.csv"), ref = mc_scratch("resume-ref.csv");
   ASSERT_EQ(
       run_glidekit("montecarlo '" + run.string() + "' --out '" + ref.string() + "'").exit_code, 0);
   ASSERT_EQ(
@@ -219,7 +219,7 @@ TEST(CliMonteCarlo, BadSectionsExit2NamingFileLineAndKey) {
     const fs::path run = write_run(
         "bad.yaml", "montecarlo:\n  samples: 4\n  evaluator: steady\n  inputs:\n" + c.inputs);
     const CliResult r = run_glidekit("montecarlo '" + run.string() + "' --out '" +
-                                     scratch("bad.csv").string() + "'");
+                                     mc_scratch("bad.csv").string() + "'");
     EXPECT_EQ(r.exit_code, 2) << c.inputs << r.err;
     EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.inputs << r.err;
   }

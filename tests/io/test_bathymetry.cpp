@@ -22,19 +22,19 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct TempDir {
+struct BathyTempDir {
   fs::path path = fs::temp_directory_path() /
                   ("glidekit-test-bathymetry-" + std::to_string(static_cast<long>(::getpid())));
-  TempDir() { fs::create_directories(path); }
-  ~TempDir() {
+  BathyTempDir() { fs::create_directories(path); }
+  ~BathyTempDir() {
     std::error_code ec;
     fs::remove_all(path, ec);
   }
 };
 
 // tests/data/bathymetry/NAME.cdl => NAME.nc (classic).
-fs::path make_nc(const std::string& name) {
-  static const TempDir dir;
+fs::path make_bathy_nc(const std::string& name) {
+  static const BathyTempDir dir;
   const fs::path out = dir.path / (name + ".nc");
   if (fs::exists(out)) return out;
   const std::string cmd =
@@ -46,7 +46,7 @@ fs::path make_nc(const std::string& name) {
 
 std::string read_error(const std::string& name) {
   try {
-    read_bathymetry_netcdf(make_nc(name));
+    read_bathymetry_netcdf(make_bathy_nc(name));
   } catch (const InputError& e) {
     return e.what();
   }
@@ -58,7 +58,7 @@ bool has(const std::string& s, const std::string& part) {
 }
 
 TEST(BathymetryReader, GebcoGridIsReadWithIncreasingAxes) {
-  const fs::path nc = make_nc("slope");
+  const fs::path nc = make_bathy_nc("slope");
   const ocean::BathymetryGrid g = read_bathymetry_netcdf(nc);
   ASSERT_EQ(g.latitude_deg.size(), 3U);
   ASSERT_EQ(g.elevation_m.size(), 9U);
@@ -108,7 +108,7 @@ std::string run_yaml(const std::string& bathymetry, const std::string& yoyo,
 }
 
 std::string slope(const std::string& outside = "error") {
-  return "{file: '" + make_nc("slope").string() + "', outside: " + outside + "}";
+  return "{file: '" + make_bathy_nc("slope").string() + "', outside: " + outside + "}";
 }
 
 TEST(BathymetryRun, InflectsAtTheAltitudeAboveTheBottomUnderTheGlider) {
@@ -190,15 +190,15 @@ std::string config_error(const std::string& yaml) {
 
 TEST(BathymetryConfig, ErrorsNameTheKey) {
   // A bad file through the config: the file and the variable.
-  std::string e = config_error(
-      run_yaml("{file: '" + make_nc("feet").string() + "'}", "{dive_depth_m: 30, cycles: 1}"));
+  std::string e = config_error(run_yaml("{file: '" + make_bathy_nc("feet").string() + "'}",
+                                        "{dive_depth_m: 30, cycles: 1}"));
   EXPECT_TRUE(has(e, "feet.nc: variable 'elevation': expected units m")) << e;
   // One owner of the bottom.
   e = config_error(run_yaml(slope() + "\n  bottom_depth_m: 300", "{cycles: 1}"));
   EXPECT_TRUE(has(e, "ocean.bathymetry")) << e;
   EXPECT_TRUE(has(e, "not both")) << e;
   e = config_error(
-      run_yaml("{file: '" + make_nc("slope").string() + "', outside: hold}", "{cycles: 1}"));
+      run_yaml("{file: '" + make_bathy_nc("slope").string() + "', outside: hold}", "{cycles: 1}"));
   EXPECT_TRUE(has(e, "ocean.bathymetry.outside")) << e;
   // An altitude beyond the altimeter's range is never measured.
   e = config_error(run_yaml(slope(), "{altitude_m: 40, cycles: 1}"));

@@ -102,7 +102,7 @@ TEST(TimeVaryingCurrent, MissionStartUtcIsTheRunsClock) {
   ASSERT_TRUE(run_start_utc(still.run.model));
   EXPECT_EQ(format_utc_time(*run_start_utc(still.run.model)), "2026-01-01T00:30:00Z");
   EXPECT_EQ(
-      summary_json(late.run.model, sim::summarize(late.run.model, late.data))["start_time_utc"],
+      summary_json(late.run.model, sim::summarize(late.run.model, late.data), {})["start_time_utc"],
       "2026-01-01T00:30:00Z");
 }
 

@@ -134,9 +134,10 @@ TEST(Mission, CurrentStrongerThanTheGliderEndsWithAVerdict) {
 }
 
 TEST(Mission, BatteryReserveAborts) {
-  // A 60 Wh pack (216 kJ usable at 100 %) with a 50 % reserve: a few dives at ~6 kJ per yo.
+  // 60 Wh usable (216 kJ: 1.27 % of the 400 cells' 4736 Wh) with a 50 % reserve: a few dives
+  // at ~6 kJ per yo.
   const std::string yaml =
-      "vehicle: {builtin: east-sea-60kg, battery: {capacity_wh: 60}}\n"
+      "vehicle: {builtin: east-sea-60kg, battery: {usable_fraction: 0.01267}}\n"
       "ocean: {builtin: east-sea-summer}\n"
       "mission:\n"
       "  yoyo: {cycles: 1}\n"

@@ -20,7 +20,7 @@ TEST(EndText, EveryCodeHasItsOwnNameAndWords) {
   for (int c = 0; c <= static_cast<int>(kLast); ++c) {
     sim::EndCondition e;
     e.code = static_cast<sim::EndCode>(c);
-    e.detail = "the current's own words";
+    e.detail = std::string("the words of the field that ended: ") + sim::end_code_name(e.code);
     const io::EndText t = study::end_text(r.model, e);
     EXPECT_FALSE(t.reason.empty()) << c;
     EXPECT_TRUE(names.insert(sim::end_code_name(e.code)).second) << sim::end_code_name(e.code);

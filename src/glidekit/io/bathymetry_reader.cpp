@@ -19,7 +19,9 @@ namespace glidekit::io {
 
 namespace fs = std::filesystem;
 
-namespace {
+// The reader's helpers, in a named namespace: the unity build puts this file in one
+// translation unit with io/current_reader.cpp, whose file-local helpers share these names.
+namespace bathymetry_nc {
 
 std::string lower(std::string_view s) {
   std::string out(s);
@@ -87,14 +89,14 @@ std::pair<int, bool> find_variable(const NcFile& f, const std::string& given) {
       all_variables(f)));
 }
 
-}  // namespace
+}  // namespace bathymetry_nc
 
 ocean::BathymetryGrid read_bathymetry_netcdf(const fs::path& path, const std::string& variable) {
   const NcFile f(path);
   f.check_not_truncated();
   ocean::BathymetryGrid g;
   g.source = path.string();
-  const auto [var, depth_positive_down] = find_variable(f, variable);
+  const auto [var, depth_positive_down] = bathymetry_nc::find_variable(f, variable);
   const std::string vname = f.var_name(var);
 
   const std::vector<int> dims = f.dims(var);
@@ -110,17 +112,17 @@ ocean::BathymetryGrid read_bathymetry_netcdf(const fs::path& path, const std::st
     std::optional<int> c = f.find_var(dn);
     if (c && (f.dims(*c).size() != 1 || f.dims(*c)[0] != dims[static_cast<std::size_t>(k)]))
       c.reset();
-    const Axis a = classify(f, dn, c);
-    if (a == Axis::Lat && lat_k < 0)
+    const bathymetry_nc::Axis a = bathymetry_nc::classify(f, dn, c);
+    if (a == bathymetry_nc::Axis::Lat && lat_k < 0)
       lat_k = k;
-    else if (a == Axis::Lon && lon_k < 0)
+    else if (a == bathymetry_nc::Axis::Lon && lon_k < 0)
       lon_k = k;
     else
-      f.fail(
-          fmt::format("variable '{}': expected dimensions (lat, lon), got ({}); dimension '{}' "
-                      "is not {}",
-                      vname, dims_text, dn,
-                      a == Axis::Unknown ? "a latitude or a longitude" : "the other axis"));
+      f.fail(fmt::format(
+          "variable '{}': expected dimensions (lat, lon), got ({}); dimension '{}' "
+          "is not {}",
+          vname, dims_text, dn,
+          a == bathymetry_nc::Axis::Unknown ? "a latitude or a longitude" : "the other axis"));
     if (!c)
       f.fail(fmt::format("dimension '{}' has no coordinate variable '{}' (its values in degrees)",
                          dn, dn));
@@ -130,7 +132,7 @@ ocean::BathymetryGrid read_bathymetry_netcdf(const fs::path& path, const std::st
     const int c = *coord[k];
     const std::string cn = f.var_name(c);
     const std::string u = f.text_att(c, "units").value_or("");
-    if (!u.empty() && lower(u).rfind("degree", 0) != 0)
+    if (!u.empty() && bathymetry_nc::lower(u).rfind("degree", 0) != 0)
       f.fail(fmt::format("variable '{}': expected units {}, got '{}'", cn, expected_units, u));
     std::vector<double> v = f.read_cf_values(c, f.dim_len(dims[static_cast<std::size_t>(k)]));
     for (std::size_t i = 0; i < v.size(); ++i)
@@ -144,7 +146,7 @@ ocean::BathymetryGrid read_bathymetry_netcdf(const fs::path& path, const std::st
   const std::optional<std::string> units = f.text_att(var, "units");
   if (!units)
     f.fail(fmt::format("variable '{}': expected a units attribute (m), found none", vname));
-  if (!metres(*units))
+  if (!bathymetry_nc::metres(*units))
     f.fail(fmt::format("variable '{}': expected units m ({} in metres), got '{}'", vname,
                        depth_positive_down ? "depth" : "elevation", *units));
   const std::size_t ny = g.latitude_deg.size(), nx = g.longitude_deg.size();

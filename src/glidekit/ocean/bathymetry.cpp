@@ -34,15 +34,15 @@ bool check_axis(const std::vector<double>& a, const std::string& source, const c
   return decreasing;
 }
 
-struct Bracket {
+struct GridBracket {
   std::size_t i = 0;  // lower index
   double w = 0;       // weight of i + 1
   bool inside = true;
 };
 
 // The cell of x in the increasing axis a, clamped to its ends.
-Bracket locate(const std::vector<double>& a, double x) noexcept {
-  Bracket b;
+GridBracket bracket_of(const std::vector<double>& a, double x) noexcept {
+  GridBracket b;
   const std::size_t n = a.size();
   if (!(x >= a.front())) {
     b.inside = x == a.front();
@@ -96,8 +96,8 @@ Bathymetry::Sample Bathymetry::at_geodetic(double latitude_deg,
                                            double longitude_deg) const noexcept {
   // The longitude's representative nearest the grid's centre (either convention).
   const double lon = lon_centre_deg_ + std::remainder(longitude_deg - lon_centre_deg_, 360.0);
-  const Bracket y = locate(grid_.latitude_deg, latitude_deg);
-  const Bracket x = locate(grid_.longitude_deg, lon);
+  const GridBracket y = bracket_of(grid_.latitude_deg, latitude_deg);
+  const GridBracket x = bracket_of(grid_.longitude_deg, lon);
   const std::size_t nx = grid_.longitude_deg.size();
   const auto e = [&](std::size_t iy, std::size_t ix) { return grid_.elevation_m[iy * nx + ix]; };
   // Bilinear interpolation in the cell (Numerical Recipes 3rd ed., sec. 3.6, eq. 3.6.5).

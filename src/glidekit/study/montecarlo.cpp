@@ -216,9 +216,9 @@ CaseEvaluator montecarlo_evaluator(Evaluator e, const io::SimOverrides& override
   return [overrides](const io::RunTree& run) {
     const SimOutcome o = simulate(run, overrides, false);
     CaseResult r;
-    r.metrics = io::summary_json(o.run.model, o.summary);
-    r.feasible = !o.summary.failed;
-    if (!r.feasible) r.reason = o.summary.end_reason;
+    r.metrics = io::summary_json(o.run.model, o.summary, o.end);
+    r.feasible = !o.summary.failed();
+    if (!r.feasible) r.reason = o.end.reason;
     const Endurance en = endurance(o.run.model, o.summary);
     if (r.feasible && std::isfinite(en.energy_per_km_j))
       r.metrics["energy_per_km_j"] = en.energy_per_km_j;

@@ -524,8 +524,8 @@ OptimizeResult optimize(const io::RunTree& base, const OptimizeSpec& spec,
       io::SimOverrides ov;
       ov.cycles = spec.verify_cycles;
       const SimOutcome out = simulate(t, ov, false);
-      if (out.summary.failed) {
-        r.verified.reason = out.summary.end_reason;
+      if (out.summary.failed()) {
+        r.verified.reason = out.end.reason;
       } else {
         const Endurance en = endurance(out.run.model, out.summary);
         CycleFigures f;
