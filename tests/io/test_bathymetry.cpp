@@ -16,6 +16,7 @@
 #include "glidekit/io/sim_config.hpp"
 #include "glidekit/ocean/bathymetry.hpp"
 #include "glidekit/sim/simulator.hpp"
+#include "support/run_errors.hpp"
 
 namespace glidekit::io {
 namespace {
@@ -179,29 +180,20 @@ TEST(BathymetryRun, OutsideTheGridErrorEndsTheRunAndClampFliesOn) {
   EXPECT_NEAR(*rc.model.ocean->bottom_depth_at(Vector3::Zero()), 39.0, 1e-6);
 }
 
-std::string config_error(const std::string& yaml) {
-  try {
-    read_sim_run(load_run_text(yaml, "run.yaml"));
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
-
 TEST(BathymetryConfig, ErrorsNameTheKey) {
   // A bad file through the config: the file and the variable.
-  std::string e = config_error(run_yaml("{file: '" + make_bathy_nc("feet").string() + "'}",
-                                        "{dive_depth_m: 30, cycles: 1}"));
+  std::string e = testing::run_config_error(run_yaml(
+      "{file: '" + make_bathy_nc("feet").string() + "'}", "{dive_depth_m: 30, cycles: 1}"));
   EXPECT_TRUE(has(e, "feet.nc: variable 'elevation': expected units m")) << e;
   // One owner of the bottom.
-  e = config_error(run_yaml(slope() + "\n  bottom_depth_m: 300", "{cycles: 1}"));
+  e = testing::run_config_error(run_yaml(slope() + "\n  bottom_depth_m: 300", "{cycles: 1}"));
   EXPECT_TRUE(has(e, "ocean.bathymetry")) << e;
   EXPECT_TRUE(has(e, "not both")) << e;
-  e = config_error(
+  e = testing::run_config_error(
       run_yaml("{file: '" + make_bathy_nc("slope").string() + "', outside: hold}", "{cycles: 1}"));
   EXPECT_TRUE(has(e, "ocean.bathymetry.outside")) << e;
   // An altitude beyond the altimeter's range is never measured.
-  e = config_error(run_yaml(slope(), "{altitude_m: 40, cycles: 1}"));
+  e = testing::run_config_error(run_yaml(slope(), "{altitude_m: 40, cycles: 1}"));
   EXPECT_TRUE(has(e, "mission.yoyo.altitude_m")) << e;
   EXPECT_TRUE(has(e, "vehicle.altimeter_range_m = 30 m")) << e;
 }

@@ -15,6 +15,7 @@
 #include "glidekit/io/sim_output.hpp"
 #include "glidekit/io/utc_time.hpp"
 #include "glidekit/sim/simulator.hpp"
+#include "support/run_errors.hpp"
 
 namespace glidekit::io {
 namespace {
@@ -118,27 +119,18 @@ TEST(TimeVaryingCurrent, OutsideTheTimeAxisErrorEndsTheRunHoldFliesOn) {
   EXPECT_NEAR(hold.data.t_s, 2400.0, 1.0);
 }
 
-std::string config_error(const std::string& yaml) {
-  try {
-    read_sim_run(load_run_text(yaml, "run.yaml"));
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
-
 TEST(TimeVaryingCurrent, OneOwnerOfTheStartTime) {
   const std::string both = run_yaml("{type: gridded, file: '" + reversing_grid().string() +
                                         "', start_time: '2026-01-01T00:00:00Z'}",
                                     "2026-01-01T00:00:00Z");
-  std::string e = config_error(both);
+  std::string e = testing::run_config_error(both);
   EXPECT_NE(e.find("ocean.current.start_time"), std::string::npos) << e;
   EXPECT_NE(e.find("mission.start_utc"), std::string::npos) << e;
-  e = config_error(run_yaml(gridded("error"), "2026-01-02T00:00:00Z"));
+  e = testing::run_config_error(run_yaml(gridded("error"), "2026-01-02T00:00:00Z"));
   EXPECT_NE(e.find("mission.start_utc: 2026-01-02T00:00:00Z is outside the time axis"),
             std::string::npos)
       << e;
-  e = config_error(run_yaml("", "noon"));
+  e = testing::run_config_error(run_yaml("", "noon"));
   EXPECT_NE(e.find("mission.start_utc"), std::string::npos) << e;
   EXPECT_NE(e.find("expected an ISO-8601 UTC time"), std::string::npos) << e;
 }
