@@ -46,6 +46,20 @@ void write_file(const std::filesystem::path& p, const std::string& text) {
   io::write_text_atomic(p, text);
 }
 
+// The speed figures on the dives whose speed log agrees with their own depth rate and pitch
+// (calibration::kAdcpConsistencyRad), when the record has a speed, and the dives left out.
+void print_consistent_speed(const nlohmann::json& j) {
+  if (j["speed_rms_consistent_m_s"].is_null()) return;
+  std::string out;
+  for (const auto& d : j["adcp_inconsistent_dives"])
+    out += (out.empty() ? "" : ", ") + std::to_string(d.get<int>());
+  std::cout << fmt::format(
+      "  on the dives whose speed log agrees with their depth rate and pitch ({} samples; left "
+      "out: {}): RMS {:.4f} m/s, bias {:+.4f} m/s\n",
+      j["speed_samples_consistent"].get<int>(), out.empty() ? "none" : "dive " + out,
+      j["speed_rms_consistent_m_s"].get<double>(), j["speed_bias_consistent_m_s"].get<double>());
+}
+
 void print_table(const nlohmann::json& d) {
   std::cout << fmt::format("calibrate {} ({} model), starting from vehicle {}\n",
                            d["record"].get<std::string>(), d["model"].get<std::string>(),
@@ -79,6 +93,7 @@ void print_table(const nlohmann::json& d) {
         d["speed_bias_m_s"].get<double>());
   else
     std::cout << "speed through water: not in the record\n";
+  print_consistent_speed(d);
   std::cout << fmt::format("\n{:>5} {:>8} {:>8} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "dive",
                            "samples", "dur [s]", "rms [m/s]", "sm. [m/s]", "bias [m/s]", "U rms",
                            "U bias");
@@ -113,6 +128,7 @@ void print_table(const nlohmann::json& d) {
         "speed through water (replay - measured, {} samples): RMS {:.4f} m/s, bias {:+.4f} m/s\n",
         p["speed_samples"].get<int>(), p["speed_rms_m_s"].get<double>(),
         p["speed_bias_m_s"].get<double>());
+  print_consistent_speed(p);
   std::cout << fmt::format("pitch (achieved - recorded): RMS {:.3f} deg\n",
                            p["pitch_rms_deg"].get<double>());
   std::cout << fmt::format("\n{:>5} {:>8} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "dive", "samples",

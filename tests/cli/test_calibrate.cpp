@@ -158,6 +158,22 @@ TEST(CliCalibrate, ReplayJsonTextAndCsv) {
   EXPECT_TRUE(p["dives"][0].contains("pitch_rms_deg"));
   EXPECT_LT(p["depth_rate_rms_smoothed_m_s"].get<double>(), 0.0065);
   EXPECT_LT(p["pitch_rms_deg"].get<double>(), 0.2);
+  // The ADCP screen, in the fit's report and the replay's: dive 18's speed log contradicts
+  // its own depth rate and pitch. On the others the built-in (the steady fit) replayed through
+  // the 6-DOF is within 2.5 cm/s RMS (measured 1.56 cm/s; its bias, +0.92 cm/s, is the
+  // steady fit's, docs/calibration.md "Replay").
+  for (const nlohmann::json* j : {&d, &p}) {
+    EXPECT_EQ((*j)["adcp_inconsistent_dives"], nlohmann::json::array({18})) << j->dump();
+    EXPECT_EQ((*j)["speed_samples_consistent"].get<int>(), 2881);
+    EXPECT_EQ((*j)["adcp_screen_deg"].get<double>(), 15.0);
+  }
+  EXPECT_LT(p["speed_rms_consistent_m_s"].get<double>(), 0.025);
+  EXPECT_GT(p["speed_rms_consistent_m_s"].get<double>(), 0.005);
+  const nlohmann::json& last = p["dives"].back();
+  EXPECT_EQ(last["dive"].get<int>(), 18);
+  EXPECT_FALSE(last["adcp_consistent"].get<bool>());
+  EXPECT_GT(last["adcp_excess_glide_angle_deg"].get<double>(), 15.0);
+  EXPECT_TRUE(p["dives"][0]["adcp_consistent"].get<bool>());
 
   std::ifstream csv(out / "replay.csv");
   std::string header, line;
@@ -183,6 +199,7 @@ TEST(CliCalibrate, ReplayJsonTextAndCsv) {
   ASSERT_EQ(t.exit_code, 0) << t.err;
   EXPECT_NE(t.out.find("replay through the 6-DOF"), std::string::npos) << t.out;
   EXPECT_NE(t.out.find("pitch (achieved - recorded): RMS"), std::string::npos) << t.out;
+  EXPECT_NE(t.out.find("left out: dive 18): RMS"), std::string::npos) << t.out;
   const testing::CliResult bad = run_glidekit("calibrate --record '" + kSlocum + "' --fit none,Vg");
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("'none'"), std::string::npos) << bad.err;

@@ -93,6 +93,14 @@ void expect_adcp_figures(const calibration::FitResult& f, const calibration::Fli
   // One dive, the last (its ADCP reads ~0.2 m/s at a 0.15 m/s depth rate and 22 deg pitch).
   EXPECT_EQ(rejected, std::vector<int>{18});
   EXPECT_GT(n, 2800);
+  // The report's own screen (calibration::score) finds the same dive and the same figures.
+  std::vector<int> reported;
+  for (const auto& d : f.dives)
+    if (!d.adcp_consistent) reported.push_back(d.dive);
+  EXPECT_EQ(reported, rejected);
+  EXPECT_EQ(f.speed_samples_consistent, n);
+  EXPECT_NEAR(f.speed_rms_consistent_m_s, std::sqrt(ss / n), 1e-12);
+  EXPECT_NEAR(f.speed_bias_consistent_m_s, sb / n, 1e-12);
   // The figures against the ADCP: RMS under 2.5 cm/s, bias within +/-0.5 cm/s
   // (measured: 1.22 / +0.27 cm/s steady, 1.26 / +0.31 cm/s dynamic).
   EXPECT_LT(std::sqrt(ss / n), 0.025);

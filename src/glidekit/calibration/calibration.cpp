@@ -448,6 +448,24 @@ Scores score(const FlightRecord& r, const std::vector<char>& used, const ModelSe
       }
     }
     if (dr.speed_samples > 0) {
+      // The screen: sums of squares and of residuals before they become RMS and bias.
+      std::vector<double> excess;
+      excess.reserve(static_cast<std::size_t>(dr.speed_samples));
+      for (std::size_t i : idx)
+        if (dive[i] == static_cast<int>(d) && r.has_speed[i] && r.speed_m_s[i] > 0)
+          excess.push_back(std::asin(std::min(1.0, std::abs(smoothed[i]) / r.speed_m_s[i])) -
+                           std::abs(r.pitch_rad[i]));
+      if (!excess.empty()) {
+        const auto mid = excess.begin() + static_cast<std::ptrdiff_t>(excess.size() / 2);
+        std::nth_element(excess.begin(), mid, excess.end());
+        dr.adcp_excess_glide_rad = *mid;
+        dr.adcp_consistent = *mid <= kAdcpConsistencyRad;
+      }
+      if (dr.adcp_consistent) {
+        out.speed_samples_consistent += dr.speed_samples;
+        out.speed_rms_consistent_m_s += dr.speed_rms_m_s;  // a sum of squares until the end
+        out.speed_bias_consistent_m_s += dr.speed_bias_m_s;
+      }
       dr.speed_rms_m_s = std::sqrt(dr.speed_rms_m_s / dr.speed_samples);
       dr.speed_bias_m_s /= dr.speed_samples;
     }
@@ -455,6 +473,11 @@ Scores score(const FlightRecord& r, const std::vector<char>& used, const ModelSe
     dr.depth_rate_bias_m_s = b / dr.samples_used;
     dr.depth_rate_rms_smoothed_m_s = std::sqrt(ss / dr.samples_used);
     out.dives.push_back(dr);
+  }
+  if (out.speed_samples_consistent > 0) {
+    out.speed_rms_consistent_m_s =
+        std::sqrt(out.speed_rms_consistent_m_s / out.speed_samples_consistent);
+    out.speed_bias_consistent_m_s /= out.speed_samples_consistent;
   }
   return out;
 }

@@ -148,13 +148,32 @@ struct DiveResidual {
   double depth_rate_rms_smoothed_m_s = 0;
   int speed_samples = 0;  // with a measured speed; the two below are 0 without
   double speed_rms_m_s = 0, speed_bias_m_s = 0;
+  // The ADCP screen (kAdcpConsistency below), on the measurements alone: the median over the
+  // dive's used samples of asin(|smoothed depth rate| / measured speed) - |pitch|, the glide
+  // angle the speed log implies beyond the pitch, and whether it passes. 0 / true without a
+  // measured speed.
+  double adcp_excess_glide_rad = 0;
+  bool adcp_consistent = true;
 };
+
+/// The ADCP screen: a dive's speed through the water is consistent with its own depth rate
+/// and pitch when the glide angle they imply, asin(|w| / U), is at most this much steeper
+/// than the pitch (median over the dive). A Slocum flies at 2-5 deg angle of attack
+/// (glider-facts.md; Merckelbach et al. 2019 fit 3-4 deg), so 15 deg is three times the
+/// largest flight's; it uses no model, and removes only measurement faults (on the Baltic
+/// Slocum record the excess is 2.9-4.4 deg on dives 1-17 and 16.8 deg on dive 18, where about
+/// 0.2 m/s is logged at 0.15 m/s depth rate and 22 deg pitch; docs/calibration.md).
+inline constexpr double kAdcpConsistencyDeg = 15.0;
+inline constexpr double kAdcpConsistencyRad = kAdcpConsistencyDeg * 3.14159265358979323846 / 180.0;
 /// Residuals (model - measured) of a modelled series on the used samples, in all and per dive.
 struct Scores {
   int samples_used = 0;
   double depth_rate_rms_m_s = 0, depth_rate_bias_m_s = 0, depth_rate_rms_smoothed_m_s = 0;
   int speed_samples = 0;  // used samples with a measured speed
   double speed_rms_m_s = 0, speed_bias_m_s = 0;
+  // The same on the dives that pass the ADCP screen (DiveResidual::adcp_consistent).
+  int speed_samples_consistent = 0;
+  double speed_rms_consistent_m_s = 0, speed_bias_consistent_m_s = 0;
   std::vector<DiveResidual> dives;  // the dives with at least one used sample
 };
 /// The scores of `model` against the measured (raw) and smoothed depth rate and the measured

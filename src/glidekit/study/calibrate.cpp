@@ -49,7 +49,25 @@ json dive_json(const calibration::DiveResidual& d) {
           {"depth_rate_bias_m_s", d.depth_rate_bias_m_s},
           {"speed_samples", d.speed_samples},
           {"speed_rms_m_s", null_if_none(d.speed_samples, d.speed_rms_m_s)},
-          {"speed_bias_m_s", null_if_none(d.speed_samples, d.speed_bias_m_s)}};
+          {"speed_bias_m_s", null_if_none(d.speed_samples, d.speed_bias_m_s)},
+          {"adcp_excess_glide_angle_deg",
+           null_if_none(d.speed_samples, d.adcp_excess_glide_rad * 180.0 / 3.14159265358979323846)},
+          {"adcp_consistent", d.adcp_consistent}};
+}
+
+// The speed figures on the dives that pass the ADCP screen (calibration::kAdcpConsistencyRad),
+// and the dives that fail it: added to a report `j` (the fit's or the replay's).
+void add_consistent_speed(const calibration::Scores& s, json& j) {
+  json out = json::array();
+  for (const auto& d : s.dives)
+    if (!d.adcp_consistent) out.push_back(d.dive);
+  j["speed_samples_consistent"] = s.speed_samples_consistent;
+  j["speed_rms_consistent_m_s"] =
+      null_if_none(s.speed_samples_consistent, s.speed_rms_consistent_m_s);
+  j["speed_bias_consistent_m_s"] =
+      null_if_none(s.speed_samples_consistent, s.speed_bias_consistent_m_s);
+  j["adcp_inconsistent_dives"] = out;
+  j["adcp_screen_deg"] = calibration::kAdcpConsistencyDeg;
 }
 
 // The replay (calibration/replay.hpp) with the fitted vehicle `root` (its `vehicle` tree):
@@ -90,6 +108,7 @@ void replay_report(const cfg::Node& root, const calibration::FlightRecord& recor
       {"pitch_rms_deg", p.pitch_rms_rad * deg},
       {"dives", dives},
   };
+  add_consistent_speed(s, out.doc["replay"]);
   const std::vector<double> z = calibration::depth_m(record);
   std::string csv =
       "time_s,depth_m,used,replayed,model_depth_m,model_depth_rate_m_s,"
@@ -262,6 +281,7 @@ CalibrateOutput calibrate(const io::RunTree& tree, const calibration::FlightReco
       {"iterations", r.iterations},
       {"solver", r.solver_report},
   };
+  add_consistent_speed(r, out.doc);
 
   bool speed_column = false;
   for (char h : record.has_speed) speed_column = speed_column || h;
