@@ -29,7 +29,8 @@ target_compile_definitions(glidekit_io PRIVATE
 
 glidekit_module(study     DEPS glidekit::core glidekit::vehicle glidekit::hydro glidekit::ocean
                                glidekit::actuators glidekit::analysis glidekit::sim
-                               glidekit::calibration glidekit::io nlohmann_json::nlohmann_json
+                               glidekit::calibration glidekit::mission glidekit::io
+                               nlohmann_json::nlohmann_json
                                ${GLIDEKIT_NLOPT}  # glidekit optimize
                                Boost::headers)  # Boost.Math: the normal's quantile (montecarlo)
 # MPI is the case-distribution layer's alone (study/distribute.cpp includes mpi.h).

@@ -54,6 +54,55 @@ std::string number(double x) {
   return io::format_number(x);
 }
 
+const char* evaluator_name(study::Evaluator e) {
+  switch (e) {
+    case study::Evaluator::steady:
+      return "steady";
+    case study::Evaluator::mission:
+      return "mission";
+    case study::Evaluator::simulate:
+      break;
+  }
+  return "simulate";
+}
+
+std::string percent_with_interval(const nlohmann::json& p, const nlohmann::json& ci) {
+  return fmt::format("{:.1f} % (95 % interval {:.1f}-{:.1f} %)", 100 * p.get<double>(),
+                     100 * ci.at(0).get<double>(), 100 * ci.at(1).get<double>());
+}
+
+// The pilot's answers: how likely the arrival is, when, and by the deadline.
+void print_arrival(const nlohmann::json& a) {
+  const std::size_t n = a.at("n").get<std::size_t>();
+  std::cout << fmt::format("  arrival at all {} waypoints: {} of {} samples, {}\n",
+                           a.at("waypoints").size(), a.at("reached").get<std::size_t>(), n,
+                           percent_with_interval(a.at("probability"), a.at("probability_ci95")));
+  if (a.at("waypoints").size() > 1)
+    for (const auto& w : a.at("waypoints"))
+      std::cout << fmt::format(
+          "    waypoint {}: {} of {}, {}\n", w.at("name").get<std::string>(),
+          w.at("reached").get<std::size_t>(), n,
+          percent_with_interval(w.at("probability"), w.at("probability_ci95")));
+  const nlohmann::json& el = a.at("elapsed_h");
+  if (el.at("n").get<std::size_t>() > 0) {
+    std::cout << fmt::format("  arrival time of the {} samples that arrived:\n",
+                             el.at("n").get<std::size_t>());
+    for (const auto& [key, label] :
+         {std::pair<const char*, const char*>{"p5", " 5 %"}, {"p50", "50 %"}, {"p95", "95 %"}}) {
+      const std::string utc =
+          a.contains("utc") ? a.at("utc").at(key).get<std::string>() + ", " : std::string();
+      std::cout << fmt::format("    {}: {}{:.2f} h after the start\n", label, utc,
+                               el.at(key).get<double>());
+    }
+  }
+  if (a.contains("arrive_by_utc"))
+    std::cout << fmt::format("  arrival by {}: {} of {} samples, {}\n",
+                             a.at("arrive_by_utc").get<std::string>(),
+                             a.at("reached_by_deadline").get<std::size_t>(), n,
+                             percent_with_interval(a.at("probability_by_deadline"),
+                                                   a.at("probability_by_deadline_ci95")));
+}
+
 int montecarlo_on_this_rank(const Options& o) {
   const fs::path out = io::checked_output_file(o.out, "--out");
   fs::path journal = out;
@@ -86,9 +135,12 @@ int montecarlo_on_this_rank(const Options& o) {
   }
   if (o.samples > 0) spec.samples = o.samples;
   if (o.seed >= 0) spec.seed = static_cast<std::uint64_t>(o.seed);
-  if (!o.evaluator.empty())
-    spec.evaluator =
-        o.evaluator == "steady" ? study::Evaluator::steady : study::Evaluator::simulate;
+  if (!o.evaluator.empty()) {
+    spec.evaluator = o.evaluator == "steady"    ? study::Evaluator::steady
+                     : o.evaluator == "mission" ? study::Evaluator::mission
+                                                : study::Evaluator::simulate;
+    spec.evaluator_given = true;
+  }
 
   so.axes = study::input_axes(spec);
   so.cases = study::draw_cases(spec);
@@ -100,13 +152,45 @@ int montecarlo_on_this_rank(const Options& o) {
   io::SimOverrides ov;
   if (o.cycles > 0) ov.cycles = o.cycles;
   if (o.duration_s > 0) ov.duration_s = o.duration_s;
-  study::check_inputs(spec, so.run_file, so.sets, ov);
-  const bool steady = spec.evaluator == study::Evaluator::steady;
+  // The run at the inputs' centres, read as a mission reads it (its flight end is set per
+  // segment): its waypoints decide the default evaluator, and name and date the arrival.
+  io::SimOverrides ov_mission;
+  ov_mission.cycles = 1;
+  const mission::MissionParams mp = study::check_inputs(spec, so.run_file, so.sets, ov_mission);
+  const bool flight_given = ov.cycles || ov.duration_s;
+  if (!spec.evaluator_given && !mp.waypoints.empty() && !flight_given)
+    spec.evaluator = study::Evaluator::mission;
+  if (spec.evaluator == study::Evaluator::mission) {
+    if (flight_given)
+      throw InputError(
+          "glidekit montecarlo: --cycles and --duration-s set a yo-yo flight's end; the mission "
+          "evaluator flies until the last waypoint or an abort (mission.max_mission_days); use "
+          "--evaluator simulate for yo-yo flights");
+    if (mp.waypoints.empty())
+      throw InputError(fmt::format(
+          "glidekit montecarlo: the mission evaluator needs mission.waypoints, and {} has none",
+          so.run_file ? so.run_file->string() : std::string("the default run")));
+  } else {
+    study::check_inputs(spec, so.run_file, so.sets, ov);
+  }
+  if (spec.arrive_by_unix_s) {
+    if (spec.evaluator != study::Evaluator::mission)
+      throw InputError(fmt::format(
+          "{}: montecarlo.arrive_by_utc: a deadline needs the mission evaluator (a run with "
+          "mission.waypoints)",
+          spec.arrive_by_mark.str()));
+    if (!mp.start_unix_s)
+      throw InputError(
+          fmt::format("{}: montecarlo.arrive_by_utc: a deadline needs the mission's start "
+                      "(mission.start_utc)",
+                      spec.arrive_by_mark.str()));
+  }
+  const char* evaluation = evaluator_name(spec.evaluator);
   // What the samples depend on besides the run (which holds the montecarlo: section): the
   // command-line overrides; recorded in the journal and compared on --resume.
   so.settings = {
       {"glidekit", GLIDEKIT_VERSION},
-      {"evaluation", steady ? "steady" : "simulate"},
+      {"evaluation", evaluation},
       {"samples", spec.samples},
       {"seed", spec.seed},
       {"--cycles", ov.cycles ? nlohmann::json(*ov.cycles) : nlohmann::json()},
@@ -120,12 +204,16 @@ int montecarlo_on_this_rank(const Options& o) {
                                  r.results.front().reason));
 
   const std::string csv = study::montecarlo_csv(r);
-  nlohmann::json summary = study::summarize(r, spec.evaluator);
+  study::ArrivalQuestion question;
+  for (const auto& w : mp.waypoints) question.waypoint_names.push_back(w.name);
+  question.start_unix_s = mp.start_unix_s;
+  question.arrive_by_unix_s = spec.arrive_by_unix_s;
+  nlohmann::json summary = study::summarize(r, spec.evaluator, question);
   nlohmann::json inputs = nlohmann::json::array();
   for (const auto& in : spec.inputs)
     inputs.push_back({{"key", in.key}, {"distribution", describe(in)}});
   summary["seed"] = spec.seed;
-  summary["evaluator"] = steady ? "steady" : "simulate";
+  summary["evaluator"] = evaluation;
   summary["inputs"] = inputs;
   summary["output"] = o.out;
   io::write_text_atomic(out, csv);
@@ -141,7 +229,7 @@ int montecarlo_on_this_rank(const Options& o) {
   std::cout << fmt::format(
       "glidekit montecarlo: {} samples (seed {}, {} evaluator; {} run now), {} feasible "
       "({:.1f} %); wrote {} and {}\n",
-      r.cases.size(), spec.seed, steady ? "steady" : "simulate", r.ran, feasible,
+      r.cases.size(), spec.seed, evaluation, r.ran, feasible,
       100.0 * summary.at("feasible_fraction").get<double>(), o.out, summary_path.string());
   for (const auto& in : spec.inputs)
     std::cout << fmt::format("  input {} ~ {}\n", in.key, describe(in));
@@ -157,6 +245,7 @@ int montecarlo_on_this_rank(const Options& o) {
                              number(p.at("p5").get<double>()), number(p.at("p50").get<double>()),
                              number(p.at("p95").get<double>()), p.at("n").get<std::size_t>());
   }
+  if (summary.contains("arrival")) print_arrival(summary.at("arrival"));
   return 0;
 }
 
@@ -184,9 +273,10 @@ const bool registered = register_command(
        sub.add_option("--seed", opts->seed, "Seed of the draws (default: montecarlo.seed)")
            ->check(CLI::Range(std::int64_t{0}, std::int64_t{9'007'199'254'740'991}));
        sub.add_option("--evaluator", opts->evaluator,
-                      "steady (steady glides, fast) or simulate (6-DOF flights) (default: "
-                      "montecarlo.evaluator)")
-           ->check(CLI::IsMember({"steady", "simulate"}));
+                      "steady (steady glides, fast), simulate (6-DOF yo-yo flights) or mission "
+                      "(the run's waypoints flown as glidekit plan does) (default: "
+                      "montecarlo.evaluator; mission when the run has mission.waypoints)")
+           ->check(CLI::IsMember({"steady", "simulate", "mission"}));
        sub.add_option("--jobs", opts->jobs,
                       "Parallel samples (default: all cores; under mpirun, threads of rank 0 "
                       "beside the other ranks, default 1)");

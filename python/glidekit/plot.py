@@ -120,7 +120,7 @@ _UNITS = (("_kg_m3", "kg/m$^3$"), ("_m_s2", "m/s$^2$"), ("_m_s", "m/s"), ("_deg_
           ("_m2", "m$^2$"), ("_cm3", "cm$^3$"), ("_km", "km"), ("_kg", "kg"), ("_deg", "deg"),
           ("_rad", "rad"), ("_days", "days"), ("_wh", "Wh"), ("_kj", "kJ"), ("_j", "J"),
           ("_w", "W"), ("_v", "V"), ("_n", "N"), ("_s", "s"), ("_m", "m"), ("_c", "°C"),
-          ("_psu", "psu"), ("_dbar", "dbar"), ("_pct", "%"), ("_kn", "kn"))
+          ("_psu", "psu"), ("_dbar", "dbar"), ("_pct", "%"), ("_kn", "kn"), ("_h", "h"))
 
 
 def _label(name: str) -> str:
@@ -575,7 +575,14 @@ def plot_sweep(table: Mapping[str, Any], path: str | os.PathLike | None = None,
 # The outputs drawn, per evaluator (study::summary_metrics), when present in the table.
 _MONTECARLO_OUTPUTS = ("endurance_days", "range_km", "energy_per_km_j",
                        "mean_horizontal_speed_m_s", "horizontal_speed_m_s", "glide_angle_deg",
-                       "best_horizontal_speed_m_s")
+                       "best_horizontal_speed_m_s", "arrival_elapsed_h", "arrival_energy_j")
+
+
+def _hours_between(start_utc: str, end_utc: str) -> float:
+    """Hours from one ISO-8601 UTC time ("...Z") to another."""
+    t0 = np.datetime64(start_utc.rstrip("Z"), "s")
+    t1 = np.datetime64(end_utc.rstrip("Z"), "s")
+    return float((t1 - t0) / np.timedelta64(1, "s")) / 3600.0
 
 
 def plot_montecarlo(table: Mapping[str, Any], path: str | os.PathLike | None = None,
@@ -606,6 +613,14 @@ def plot_montecarlo(table: Mapping[str, Any], path: str | os.PathLike | None = N
                 marks = [p[k] for k in ("p5", "p50", "p95") if k in p] or list(
                     np.percentile(y, [5, 50, 95]))
                 panels.append((c, y, "output", marks))
+    arrival = (summary or {}).get("arrival")
+    if "reached_all" in table:  # mission samples: the probability of arrival against time
+        flown = np.array([str(v).strip().lower() in ("true", "false")
+                          for v in table["reached_all"]])
+        t = np.asarray(table.get("arrival_elapsed_h", np.full(len(flown), np.nan)), dtype=float)
+        if flown.any():
+            panels.append(("arrival", (np.sort(t[flown & np.isfinite(t)]), int(flown.sum())),
+                           "arrival", arrival))
     if not panels:
         raise ValueError("nothing to draw in the montecarlo table")
     n = len(panels)
@@ -613,6 +628,25 @@ def plot_montecarlo(table: Mapping[str, Any], path: str | os.PathLike | None = N
     rows = (n + cols - 1) // cols
     fig, axes = plt.subplots(rows, cols, figsize=(5.0 * cols, 3.0 * rows), squeeze=False)
     for ax, (c, v, kind, marks) in zip(axes.flat, panels):
+        if kind == "arrival":
+            # Empirical probability of having arrived by time t, over all flown samples (those
+            # that never arrived keep it below 1).
+            times, flown_n = v
+            xs = np.concatenate([[0.0], times])
+            ys = np.arange(times.size + 1) / flown_n
+            ax.step(xs, ys, where="post", color="C3", label="arrived by t")
+            ax.set_ylim(0, 1.05)
+            ax.set_xlabel("time after the start (h)")
+            ax.set_ylabel("probability of arrival")
+            a = marks or {}
+            if a.get("arrive_by_utc") and a.get("start_utc"):
+                h = _hours_between(a["start_utc"], a["arrive_by_utc"])
+                ax.axvline(h, color="k", ls=":", lw=1.0,
+                           label=f"by {a['arrive_by_utc']}: "
+                                 f"{100 * a['probability_by_deadline']:.0f} %")
+            ax.legend(loc="lower right", fontsize="small")
+            ax.grid(True, alpha=0.3)
+            continue
         if kind == "members":
             labels, counts = np.unique(v, return_counts=True)
             ax.bar([os.path.basename(str(x)) for x in labels], counts, color="C2")
@@ -632,7 +666,10 @@ def plot_montecarlo(table: Mapping[str, Any], path: str | os.PathLike | None = N
         ax.grid(True, alpha=0.3)
     for ax in list(axes.flat)[n:]:
         ax.set_visible(False)
-    fig.suptitle(f"Monte Carlo: {len(ok)} samples, {int(ok.sum())} feasible")
+    title = f"Monte Carlo: {len(ok)} samples, {int(ok.sum())} feasible"
+    if arrival and "probability" in arrival:
+        title += f"; arrival {100 * arrival['probability']:.0f} %"
+    fig.suptitle(title)
     return _finish(fig, path)
 
 

@@ -235,5 +235,83 @@ TEST(CliMonteCarlo, BadSectionsExit2NamingFileLineAndKey) {
       << t.err;
 }
 
+// Missions: a run with waypoints flies each sample as `glidekit plan` does (the default
+// evaluator then); the same table for --jobs 1 and 2; the arrival summary in text and JSON.
+const char* kMission =
+    "vehicle: {builtin: east-sea-60kg}\n"
+    "ocean: {builtin: east-sea-summer, latitude_deg: 37.5, longitude_deg: 130.9,\n"
+    "        current: {type: uniform, speed_m_s: 0.1, direction_deg: 180}}\n"
+    "mission:\n"
+    "  yoyo: {climb_depth_m: 10, dive_depth_m: 200, pitch_deg: 35}\n"
+    "  start_utc: 2026-06-01T00:00:00Z\n"
+    "  surface_every_h: 0.5\n"
+    "  waypoints: [{name: E2, x_m: 2000, y_m: 0, radius_m: 300}]\n"
+    "montecarlo:\n"
+    "  samples: 3\n"
+    "  seed: 5\n"
+    "  arrive_by_utc: 2026-06-01T12:00:00Z\n"
+    "  inputs:\n"
+    "    ocean.current.speed_m_s: {distribution: uniform, min: 0.0, max: 0.2}\n";
+
+TEST(CliMonteCarlo, MissionSamplesArrivalProbabilityAndDeadline) {
+  const fs::path run = write_run("mission.yaml", kMission);
+  const fs::path a = mc_scratch("m1.csv"), b = mc_scratch("m2.csv");
+  const CliResult r1 =
+      run_glidekit("montecarlo '" + run.string() + "' --jobs 1 --out '" + a.string() + "'");
+  ASSERT_EQ(r1.exit_code, 0) << r1.err;
+  const CliResult r2 =
+      run_glidekit("montecarlo '" + run.string() + "' --jobs 2 --json --out '" + b.string() + "'");
+  ASSERT_EQ(r2.exit_code, 0) << r2.err;
+  EXPECT_EQ(slurp(a), slurp(b));
+  EXPECT_NE(r1.out.find("3 samples (seed 5, mission evaluator"), std::string::npos) << r1.out;
+  EXPECT_NE(r1.out.find("arrival at all 1 waypoints: 3 of 3 samples, 100.0 %"), std::string::npos)
+      << r1.out;
+  EXPECT_NE(r1.out.find("arrival by 2026-06-01T12:00:00Z: 3 of 3 samples"), std::string::npos)
+      << r1.out;
+  const auto doc = nlohmann::json::parse(r2.out);
+  EXPECT_EQ(doc.at("evaluator"), "mission");
+  const auto& arr = doc.at("arrival");
+  EXPECT_DOUBLE_EQ(arr.at("probability").get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(arr.at("probability_by_deadline").get<double>(), 1.0);
+  EXPECT_EQ(arr.at("arrive_by_utc"), "2026-06-01T12:00:00Z");
+  EXPECT_LE(arr.at("elapsed_h").at("p5").get<double>(),
+            arr.at("elapsed_h").at("p95").get<double>());
+  EXPECT_EQ(doc.at("percentiles").at("arrival_elapsed_h").at("n"), 3);
+  // The summary file says the same.
+  fs::path summary = b;
+  summary.replace_extension(".summary.json");
+  EXPECT_EQ(nlohmann::json::parse(slurp(summary)).at("arrival"), arr);
+}
+
+TEST(CliMonteCarlo, MissionErrorsExit2) {
+  // A deadline without a start, a deadline with the steady evaluator, the mission evaluator on
+  // a run without waypoints, --cycles with the mission evaluator.
+  std::string no_start = kMission;
+  no_start.replace(no_start.find("  start_utc: 2026-06-01T00:00:00Z\n"),
+                   std::string("  start_utc: 2026-06-01T00:00:00Z\n").size(), "");
+  struct Case {
+    std::string yaml, args, expect;
+  };
+  const std::vector<Case> cases = {
+      {no_start, "",
+       "mission.yaml:11:18: montecarlo.arrive_by_utc: a deadline needs the "
+       "mission's start (mission.start_utc)"},
+      {kMission, "--evaluator steady",
+       "montecarlo.arrive_by_utc: a deadline needs the mission "
+       "evaluator"},
+      {kMission, "--cycles 2", "--cycles and --duration-s set a yo-yo flight's end"},
+      {"montecarlo:\n  evaluator: mission\n  inputs: {vehicle.mass_kg: {distribution: normal, "
+       "mean: 60, std: 0.1}}\n",
+       "", "the mission evaluator needs mission.waypoints"},
+  };
+  for (const auto& c : cases) {
+    const fs::path run = write_run("mission.yaml", c.yaml);
+    const CliResult r = run_glidekit("montecarlo '" + run.string() + "' " + c.args + " --out '" +
+                                     mc_scratch("merr.csv").string() + "'");
+    EXPECT_EQ(r.exit_code, 2) << c.args << r.err;
+    EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.args << r.err;
+  }
+}
+
 }  // namespace
 }  // namespace glidekit::testing

@@ -463,3 +463,26 @@ def test_montecarlo_figure(tmp_path):
     marks = [ln.get_xdata()[0] for ln in visible[2].lines]
     np.testing.assert_allclose(marks, np.percentile([30, 28, 31], [5, 50, 95]))
     plt.close(fig)
+
+
+def test_montecarlo_arrival_figure(tmp_path):
+    # Mission samples: 3 of 4 arrive; the arrival panel steps to 3/4, the deadline is marked.
+    csv = tmp_path / "montecarlo.csv"
+    csv.write_text(
+        "sample,ocean.current.speed_m_s,feasible,reason,arrival_elapsed_h,reached_all\n"
+        "0,0.1,true,,10,true\n1,0.2,true,,12,true\n2,0.4,true,,,false\n3,0.3,true,,14,true\n")
+    summary = {"arrival": {"probability": 0.75, "start_utc": "2026-06-01T00:00:00Z",
+                           "arrive_by_utc": "2026-06-01T13:00:00Z",
+                           "probability_by_deadline": 0.5}}
+    fig = plot.plot_montecarlo(plot.read_csv(csv), tmp_path / "mc.png", summary=summary)
+    assert_png(tmp_path / "mc.png")
+    visible = [a for a in fig.axes if a.get_visible()]
+    assert len(visible) == 3  # the input, the arrival time's histogram, the arrival panel
+    ax = visible[2]
+    step = ax.lines[0]
+    np.testing.assert_allclose(step.get_xdata(), [0, 10, 12, 14])
+    np.testing.assert_allclose(step.get_ydata(), [0, 0.25, 0.5, 0.75])
+    assert ax.lines[1].get_xdata()[0] == 13.0  # the deadline, in hours after the start
+    assert "50 %" in legend_texts(ax)[1]
+    assert "arrival 75 %" in fig._suptitle.get_text()
+    plt.close(fig)

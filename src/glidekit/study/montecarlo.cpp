@@ -10,6 +10,8 @@
 #include "glidekit/core/error.hpp"
 #include "glidekit/io/output.hpp"
 #include "glidekit/io/sim_output.hpp"
+#include "glidekit/io/utc_time.hpp"
+#include "glidekit/study/end_text.hpp"
 #include "glidekit/study/endurance.hpp"
 #include "glidekit/study/evaluate.hpp"
 
@@ -164,9 +166,19 @@ MonteCarloSpec read_montecarlo_section(cfg::Reader& r) {
   MonteCarloSpec s;
   s.samples = static_cast<std::uint64_t>(r.integer_or("samples", 100, 1, 10'000'000));
   s.seed = static_cast<std::uint64_t>(r.integer_or("seed", 1, 0, 9'007'199'254'740'991));
-  s.evaluator = r.choice_or("evaluator", {"steady", "simulate"}, "simulate") == "steady"
-                    ? Evaluator::steady
-                    : Evaluator::simulate;
+  s.evaluator_given = r.has("evaluator");
+  const std::string ev = r.choice_or("evaluator", {"steady", "simulate", "mission"}, "simulate");
+  s.evaluator = ev == "steady"    ? Evaluator::steady
+                : ev == "mission" ? Evaluator::mission
+                                  : Evaluator::simulate;
+  s.arrive_by_mark = r.mark_of("arrive_by_utc");
+  if (const auto by = r.optional_string("arrive_by_utc")) {
+    s.arrive_by_unix_s = io::parse_utc_time(*by);
+    if (!s.arrive_by_unix_s)
+      r.fail(
+          "arrive_by_utc",
+          fmt::format("expected an ISO-8601 UTC time such as 2026-06-05T18:00:00Z, got '{}'", *by));
+  }
   const cfg::Node* inputs = r.raw("inputs");
   if (r.log())
     r.log()->field({r.key_path("inputs.KEY.distribution"),
@@ -211,8 +223,48 @@ std::vector<SweepAxis> input_axes(const MonteCarloSpec& spec) {
   return axes;
 }
 
+CaseResult mission_case(const io::RunTree& run) {
+  io::SimOverrides ov;
+  ov.cycles = 1;  // the mission sets each segment's end; this only satisfies the run check
+  const io::SimRun sr = io::read_sim_run(run, ov);
+  const mission::MissionParams& p = sr.mission;
+  if (p.waypoints.empty())
+    throw InputError(
+        "the mission evaluator needs mission.waypoints (evaluator: simulate flies the yo-yo "
+        "alone)");
+  mission::MissionResult m = mission::run_mission(sr.model, p);
+  if (m.flight_end.ended()) m.end_reason = end_text(sr.model, m.flight_end).reason;
+  CaseResult r;
+  r.feasible = !m.failed;
+  if (m.failed) r.reason = m.end_reason;
+  json& x = r.metrics;
+  std::size_t reached = 0;
+  for (std::size_t i = 0; i < m.waypoints.size(); ++i) {
+    const mission::WaypointResult& w = m.waypoints[i];
+    reached += w.reached ? 1 : 0;
+    x[fmt::format("waypoint_{}_reached", i + 1)] = w.reached;
+    x[fmt::format("waypoint_{}_elapsed_h", i + 1)] = w.reached ? json(w.t_s / 3600.0) : json();
+  }
+  x["reached_all"] = m.reached_all;
+  x["waypoints_reached"] = reached;
+  x["mission_end"] = m.end_reason;
+  x["mission_elapsed_h"] = m.t_end_s / 3600.0;
+  x["energy_used_j"] = m.energy_used_j;
+  x["battery_left_j"] = m.battery_left_j;
+  x["dives"] = m.dives.size();
+  // The arrival: the surfacing whose GPS fix is inside the last waypoint's radius.
+  const mission::WaypointResult& last = m.waypoints.back();
+  const bool arrived = m.reached_all && last.reached;
+  x["arrival_elapsed_h"] = arrived ? json(last.t_s / 3600.0) : json();
+  x["arrival_energy_j"] = arrived ? json(last.energy_j) : json();
+  x["arrival_utc"] =
+      arrived && p.start_unix_s ? json(io::format_utc_time(*p.start_unix_s + last.t_s)) : json();
+  return r;
+}
+
 CaseEvaluator montecarlo_evaluator(Evaluator e, const io::SimOverrides& overrides) {
   if (e == Evaluator::steady) return steady_case;
+  if (e == Evaluator::mission) return mission_case;
   return [overrides](const io::RunTree& run) {
     const SimOutcome o = simulate(run, overrides, false);
     CaseResult r;
@@ -226,8 +278,10 @@ CaseEvaluator montecarlo_evaluator(Evaluator e, const io::SimOverrides& override
   };
 }
 
-void check_inputs(const MonteCarloSpec& spec, const std::optional<fs::path>& run_file,
-                  const std::vector<std::string>& sets, const io::SimOverrides& overrides) {
+mission::MissionParams check_inputs(const MonteCarloSpec& spec,
+                                    const std::optional<fs::path>& run_file,
+                                    const std::vector<std::string>& sets,
+                                    const io::SimOverrides& overrides) {
   std::vector<std::string> all = sets;
   for (const auto& in : spec.inputs) {
     std::string centre;
@@ -250,7 +304,7 @@ void check_inputs(const MonteCarloSpec& spec, const std::optional<fs::path>& run
   }
   try {
     const io::RunTree run = io::load_run(run_file, all);
-    (void)io::read_sim_run(run, overrides);
+    return io::read_sim_run(run, overrides).mission;
   } catch (const InputError& e) {
     // The inputs the message names (a misspelt key), else all of them.
     const std::string msg = e.what();
@@ -282,13 +336,102 @@ std::vector<std::pair<std::string, std::string>> summary_metrics(Evaluator e) {
             {"vertical_speed_m_s", "vertical speed in the dive, m/s"},
             {"glide_angle_deg", "glide angle in the dive, deg"},
             {"best_horizontal_speed_m_s", "best horizontal speed for the net mass, m/s"}};
+  if (e == Evaluator::mission)
+    return {{"arrival_elapsed_h", "arrival at the last waypoint, h after start"},
+            {"arrival_energy_j", "energy used to the last waypoint, J"},
+            {"mission_elapsed_h", "mission time (to arrival or abort), h"},
+            {"battery_left_j", "usable battery left at the end, J"}};
   return {{"endurance_days", "endurance, days"},
           {"range_km", "range, km"},
           {"energy_per_km_j", "energy per km over ground, J/km"},
           {"mean_horizontal_speed_m_s", "mean horizontal speed through water, m/s"}};
 }
 
-json summarize(const SweepResult& r, Evaluator e) {
+std::pair<double, double> wilson_interval(std::size_t k, std::size_t n) {
+  if (n == 0) return {0.0, 1.0};
+  // [Wilson27]: (p + z^2/2n -+ z sqrt(p(1-p)/n + z^2/4n^2)) / (1 + z^2/n), z the 97.5 % normal
+  // quantile.
+  constexpr double z = 1.959963984540054;
+  const double nn = static_cast<double>(n), p = static_cast<double>(k) / nn;
+  const double centre = p + z * z / (2 * nn);
+  const double half = z * std::sqrt(p * (1 - p) / nn + z * z / (4 * nn * nn));
+  const double den = 1 + z * z / nn;
+  return {std::max(0.0, (centre - half) / den), std::min(1.0, (centre + half) / den)};
+}
+
+namespace {
+
+json interval_json(std::size_t k, std::size_t n) {
+  const auto [lo, hi] = wilson_interval(k, n);
+  return json::array({lo, hi});
+}
+
+double fraction(std::size_t k, std::size_t n) {
+  return n == 0 ? 0.0 : static_cast<double>(k) / static_cast<double>(n);
+}
+
+bool metric_true(const CaseResult& c, const std::string& key) {
+  return c.metrics.contains(key) && c.metrics.at(key).is_boolean() && c.metrics.at(key).get<bool>();
+}
+
+// The arrival summary of mission samples (see summarize).
+json arrival_summary(const SweepResult& r, const ArrivalQuestion& q) {
+  std::size_t n = 0, reached = 0, by_deadline = 0;
+  std::vector<std::size_t> per(q.waypoint_names.size(), 0);
+  std::vector<double> elapsed_h;
+  // The deadline in hours after the start (with both given).
+  const bool has_deadline = q.arrive_by_unix_s.has_value() && q.start_unix_s.has_value();
+  const double deadline_h =
+      has_deadline ? (q.arrive_by_unix_s.value() - q.start_unix_s.value()) / 3600.0 : 0.0;
+  for (const auto& c : r.results) {
+    if (c.input_error) continue;  // a draw the run refused: no glider flew it
+    ++n;
+    for (std::size_t i = 0; i < per.size(); ++i)
+      per[i] += metric_true(c, fmt::format("waypoint_{}_reached", i + 1)) ? 1 : 0;
+    if (!metric_true(c, "reached_all")) continue;
+    const json& t = c.metrics.at("arrival_elapsed_h");
+    if (!t.is_number()) continue;
+    ++reached;
+    elapsed_h.push_back(t.get<double>());
+    if (has_deadline && t.get<double>() <= deadline_h) ++by_deadline;
+  }
+  json a = {{"n", n},
+            {"reached", reached},
+            {"probability", fraction(reached, n)},
+            {"probability_ci95", interval_json(reached, n)}};
+  json wps = json::array();
+  for (std::size_t i = 0; i < per.size(); ++i)
+    wps.push_back({{"name", q.waypoint_names[i]},
+                   {"reached", per[i]},
+                   {"probability", fraction(per[i], n)},
+                   {"probability_ci95", interval_json(per[i], n)}});
+  a["waypoints"] = wps;
+  json el = {{"n", elapsed_h.size()}};
+  json utc = json::object();
+  if (!elapsed_h.empty())
+    for (const auto& [key, pc] :
+         {std::pair<const char*, double>{"p5", 5.0}, {"p50", 50.0}, {"p95", 95.0}}) {
+      const double h = percentile(elapsed_h, pc);
+      el[key] = h;
+      if (q.start_unix_s) utc[key] = io::format_utc_time(*q.start_unix_s + std::round(h * 3600.0));
+    }
+  a["elapsed_h"] = el;
+  if (q.start_unix_s) {
+    a["start_utc"] = io::format_utc_time(*q.start_unix_s);
+    a["utc"] = utc;
+  }
+  if (has_deadline) {
+    a["arrive_by_utc"] = io::format_utc_time(*q.arrive_by_unix_s);
+    a["reached_by_deadline"] = by_deadline;
+    a["probability_by_deadline"] = fraction(by_deadline, n);
+    a["probability_by_deadline_ci95"] = interval_json(by_deadline, n);
+  }
+  return a;
+}
+
+}  // namespace
+
+json summarize(const SweepResult& r, Evaluator e, const ArrivalQuestion& arrival) {
   std::size_t feasible = 0;
   for (const auto& c : r.results) feasible += c.feasible ? 1 : 0;
   json per = json::object();
@@ -317,12 +460,14 @@ json summarize(const SweepResult& r, Evaluator e) {
                    {"mean", mean},
                    {"std", sd}};
   }
-  return {
+  json out = {
       {"samples", r.cases.size()},
       {"feasible", feasible},
       {"feasible_fraction",
        r.cases.empty() ? 0.0 : static_cast<double>(feasible) / static_cast<double>(r.cases.size())},
       {"percentiles", per}};
+  if (e == Evaluator::mission) out["arrival"] = arrival_summary(r, arrival);
+  return out;
 }
 
 std::string montecarlo_csv(const SweepResult& r) {
