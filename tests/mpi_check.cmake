@@ -63,5 +63,32 @@ list(LENGTH _after _n)
 if(NOT _n EQUAL 17)
   message(FATAL_ERROR "mpi_check: the journal has ${_n} lines after the resume, not 1 + 16")
 endif()
-message(STATUS "mpi_check: 2 ranks gave the bytes of --jobs 1 (sweep, montecarlo, --resume)")
+
+# Monte Carlo over missions (each sample flies a 2 km waypoint): 2 ranks against 1 job, the
+# table and the arrival summary.
+file(WRITE ${WORK}/mission.yaml "vehicle: {builtin: east-sea-60kg}
+ocean: {builtin: east-sea-summer, latitude_deg: 37.5, longitude_deg: 130.9,
+        current: {type: uniform, speed_m_s: 0.1, direction_deg: 180}}
+mission:
+  yoyo: {climb_depth_m: 10, dive_depth_m: 200, pitch_deg: 35}
+  start_utc: 2026-06-01T00:00:00Z
+  surface_every_h: 0.5
+  waypoints: [{name: E2, x_m: 2000, y_m: 0, radius_m: 300}]
+montecarlo:
+  samples: 4
+  seed: 5
+  arrive_by_utc: 2026-06-01T01:40:00Z
+  inputs:
+    ocean.current.speed_m_s: {distribution: uniform, min: 0.0, max: 0.25}
+")
+run_ok(${_mpi} ${GLIDEKIT} montecarlo ${WORK}/mission.yaml --out ${WORK}/ms2.csv)
+run_ok(${GLIDEKIT} montecarlo ${WORK}/mission.yaml --jobs 1 --out ${WORK}/ms1.csv)
+same(${WORK}/ms1.csv ${WORK}/ms2.csv)
+file(READ ${WORK}/ms1.summary.json _s1)
+file(READ ${WORK}/ms2.summary.json _s2)
+string(REPLACE "ms1.csv" "ms2.csv" _s1 "${_s1}")
+if(NOT _s1 STREQUAL _s2 OR NOT _s1 MATCHES "probability_by_deadline")
+  message(FATAL_ERROR "mpi_check: the mission summaries differ or lack the arrival:\n${_s1}\n${_s2}")
+endif()
+message(STATUS "mpi_check: 2 ranks gave the bytes of --jobs 1 (sweep, montecarlo, missions, --resume)")
 file(REMOVE_RECURSE "${WORK}")

@@ -83,9 +83,9 @@ class MonteCarloMission : public ::testing::Test {
 };
 
 TEST_F(MonteCarloMission, SureArrivalHasProbabilityOneOrderedPercentilesAndADeadline) {
-  // A 2 km leg east with a weak current from the north (0-0.1 m/s): every sample arrives.
+  // A 2 km leg east with a weak current from the north (0-0.25 m/s): every sample arrives.
   const fs::path f = write(
-      mission_run(180, 0.0, 0.1, "  waypoints: [{name: E2, x_m: 2000, y_m: 0, radius_m: 300}]\n"));
+      mission_run(180, 0.0, 0.25, "  waypoints: [{name: E2, x_m: 2000, y_m: 0, radius_m: 300}]\n"));
   const MonteCarloSpec s = spec_of(f);
   io::SimOverrides ov;
   ov.cycles = 1;
@@ -140,9 +140,9 @@ TEST_F(MonteCarloMission, SureArrivalHasProbabilityOneOrderedPercentilesAndADead
 }
 
 TEST_F(MonteCarloMission, UnreachableWaypointHasProbabilityZero) {
-  // Against a current from the east of 0.75-0.85 m/s (faster than the glider): no sample
+  // Against a current flowing west at 0.75-0.85 m/s (faster than the glider): no sample
   // arrives; the missions end by the no-progress abort and are feasible samples, not failures.
-  const fs::path f = write(mission_run(90, 0.75, 0.85,
+  const fs::path f = write(mission_run(270, 0.75, 0.85,
                                        "  abort_no_progress_surfacings: 2\n"
                                        "  waypoints: [{name: E3, x_m: 3000, y_m: 0}]\n"));
   const MonteCarloSpec s = spec_of(f);
