@@ -3,10 +3,13 @@
 // distribute(pending, jobs, evaluate, done) evaluates every case index of `pending` once and
 // hands each result to `done` on rank 0. Without MPI (or with one rank) `jobs` threads take
 // the next case from a shared counter. Under `mpirun -n N` (or `srun`) rank 0 is the
-// dispatcher: its main thread hands out one case at a time to whichever rank asks (dynamic
-// load balancing: cases differ in cost), while `jobs` threads of rank 0 (default 1) evaluate
-// cases too; every other rank evaluates one case at a time and sends its result back with
-// its request for the next. Results travel as JSON text (nlohmann's doubles round-trip
+// dispatcher: its main thread hands out batches of cases to whichever rank asks (dynamic load
+// balancing: cases differ in cost; guided self-scheduling [Polychronopoulos87], so the
+// batches shrink to one case at the tail), while `jobs` threads of rank 0 (default 1)
+// evaluate cases too; every other rank evaluates its batch one case at a time and asks for the
+// next batch, with the results so far, before it starts the batch's last case. No rank spins
+// while it waits (polls with sleeps). GLIDEKIT_DISTRIBUTE_STATS=1: each rank prints where its
+// time went (cases, evaluating, waiting, start-up) on stderr. Results travel as JSON text (nlohmann's doubles round-trip
 // exactly), so a result is the same bytes whichever rank computed it.
 //
 // The MPI session is started only when the process was launched by an MPI launcher with more
