@@ -9,8 +9,9 @@
 // evaluate cases too; every other rank evaluates its batch one case at a time and asks for the
 // next batch, with the results so far, before it starts the batch's last case. No rank spins
 // while it waits (polls with sleeps). GLIDEKIT_DISTRIBUTE_STATS=1: each rank prints where its
-// time went (cases, evaluating, waiting, start-up) on stderr. Results travel as JSON text (nlohmann's doubles round-trip
-// exactly), so a result is the same bytes whichever rank computed it.
+// time went (cases, evaluating, waiting, start-up) on stderr. Results travel as JSON text
+// (nlohmann's doubles round-trip exactly), so a result is the same bytes whichever rank
+// computed it.
 //
 // The MPI session is started only when the process was launched by an MPI launcher with more
 // than one rank (Open MPI's OMPI_COMM_WORLD_SIZE, PMI/PMIx's PMI_SIZE); a build without MPI
