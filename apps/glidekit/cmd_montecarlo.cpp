@@ -170,8 +170,6 @@ int montecarlo_on_this_rank(const Options& o) {
       throw InputError(fmt::format(
           "glidekit montecarlo: the mission evaluator needs mission.waypoints, and {} has none",
           so.run_file ? so.run_file->string() : std::string("the default run")));
-  } else {
-    study::check_inputs(spec, so.run_file, so.sets, ov);
   }
   if (spec.arrive_by_unix_s) {
     if (spec.evaluator != study::Evaluator::mission)
@@ -185,6 +183,8 @@ int montecarlo_on_this_rank(const Options& o) {
                       "(mission.start_utc)",
                       spec.arrive_by_mark.str()));
   }
+  if (spec.evaluator != study::Evaluator::mission)
+    study::check_inputs(spec, so.run_file, so.sets, ov);  // as the evaluator reads the run
   const char* evaluation = evaluator_name(spec.evaluator);
   // What the samples depend on besides the run (which holds the montecarlo: section): the
   // command-line overrides; recorded in the journal and compared on --resume.

@@ -299,9 +299,10 @@ TEST(CliMonteCarlo, MissionErrorsExit2) {
       {kMission, "--evaluator steady",
        "montecarlo.arrive_by_utc: a deadline needs the mission "
        "evaluator"},
-      {kMission, "--cycles 2", "--cycles and --duration-s set a yo-yo flight's end"},
-      {"montecarlo:\n  evaluator: mission\n  inputs: {vehicle.mass_kg: {distribution: normal, "
-       "mean: 60, std: 0.1}}\n",
+      {kMission, "--evaluator mission --cycles 2",
+       "--cycles and --duration-s set a yo-yo flight's end"},
+      {"montecarlo:\n  evaluator: mission\n  inputs: {mission.yoyo.pitch_deg: {distribution: "
+       "normal, mean: 30, std: 1}}\n",
        "", "the mission evaluator needs mission.waypoints"},
   };
   for (const auto& c : cases) {
