@@ -463,3 +463,58 @@ def test_montecarlo_figure(tmp_path):
     marks = [ln.get_xdata()[0] for ln in visible[2].lines]
     np.testing.assert_allclose(marks, np.percentile([30, 28, 31], [5, 50, 95]))
     plt.close(fig)
+
+
+def test_pareto_figure_through_glidekit_plot(cli, tmp_path):
+    """glidekit optimize --out DIR (a short band, small budgets), then glidekit plot DIR: one
+    figure per pareto-NAME.csv, with the front's two metrics on its axes, the front being the
+    CSV's on_front points (in order of the first metric), and the optimum starred where the
+    front's current is the objective's."""
+    run = tmp_path / "opt.yaml"
+    run.write_text(
+        "vehicle: {builtin: east-sea-60kg}\n"
+        "ocean: {builtin: east-sea-summer}\n"
+        "mission:\n"
+        "  yoyo: {climb_depth_m: 10, dive_depth_m: 60, pitch_deg: 35, cycles: 2}\n"
+        "  thruster: {mode: off}\n"
+        "optimize:\n"
+        "  variables:\n"
+        "    - {key: mission.yoyo.pitch_deg, min: 15, max: 50}\n"
+        "    - {key: vehicle.buoyancy_engine.range_m3, min: 0.0003, max: 0.0009}\n"
+        "  objective: {maximize: endurance_days}\n"
+        "  search: {samples: 3, local_starts: 0}\n"
+        "  verify: {enabled: false}\n"
+        "  pareto:\n"
+        "    samples: 16\n"
+        "    fronts:\n"
+        "      - {name: endurance-speed, x: horizontal_speed_m_s, y: endurance_days}\n"
+        "      - {name: range-smg, x: speed_made_good_m_s, y: range_km, current_speed_kn: 0.5}\n")
+    out = tmp_path / "opt"
+    cli.run("optimize", run, "--jobs", "2", "--out", out)
+    r = cli.run("plot", out)
+    for name in ("pareto-endurance-speed.png", "pareto-range-smg.png"):
+        assert_png(out / name)
+        assert f"wrote {out / name}" in r.stdout
+    # The figure glidekit plot drew, rebuilt from the same files: its axes and its front.
+    optimum = plot.read_json(out / "optimum.json")
+    for stem, xk, yk, starred in (("pareto-endurance-speed", "horizontal_speed_m_s",
+                                   "endurance_days", True),
+                                  ("pareto-range-smg", "speed_made_good_m_s", "range_km", False)):
+        table = plot.read_csv(out / f"{stem}.csv")
+        fig = plot.plot_pareto(table, optimum=optimum)
+        ax = fig.axes[0]
+        assert (ax.get_xlabel(), ax.get_ylabel()) == (plot._label(xk), plot._label(yk))
+        front = np.asarray(table["on_front"], float) > 0.5
+        assert front.sum() >= 2
+        line = [ln for ln in ax.lines if ln.get_label() == "Pareto front"][0]
+        order = np.argsort(np.asarray(table[xk], float)[front])
+        np.testing.assert_allclose(line.get_xdata(), np.asarray(table[xk], float)[front][order])
+        np.testing.assert_allclose(line.get_ydata(), np.asarray(table[yk], float)[front][order])
+        # The optimum (no head current in the objective) is on the current-free front only.
+        assert ("optimum" in legend_texts(ax)) == starred
+        if starred:
+            star = [ln for ln in ax.lines if ln.get_label() == "optimum"][0]
+            assert star.get_xdata()[0] == pytest.approx(optimum["steady"][xk])
+            assert star.get_ydata()[0] == pytest.approx(optimum["steady"][yk])
+        assert ("head current 0.5 kn" in ax.get_title()) == (not starred)
+        plt.close(fig)
