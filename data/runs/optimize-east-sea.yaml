@@ -4,6 +4,9 @@
 # making good at least 1 kn, beside the paper's 35 deg and +/-600 cc. Every candidate is
 # trimmed (glidekit trim: ballast for neutral at the middle of the band, level at mid-travel)
 # and evaluated by steady glides; the optimum is flown by the 6-DOF (docs/optimisation.md).
+# Result (docs/user-guide.md, sec. 5): infeasible. Making good 1 kn needs a stroke (~+/-1.6 l)
+# whose nose-mounted engine the 10 kg moving mass cannot turn at the inflections
+# (moving_mass_trims); the best flyable-by-that-measure design makes good 0.84 kn.
 #   glidekit optimize data/runs/optimize-east-sea.yaml --out out/optimize-east-sea
 #   glidekit plot out/optimize-east-sea
 name: optimize-east-sea

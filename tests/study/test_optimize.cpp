@@ -152,6 +152,58 @@ optimize:
   EXPECT_NE(section.find("optimize.variables[0].key"), std::string::npos) << section;
 }
 
+// The moving mass must turn the glider at each inflection against the engine's old volume,
+// which sits in the nose: the seed's 35 deg, +/-600 cc does with half its authority to spare,
+// the old optimum's +/-1583 cc (whose 6-DOF verification left the envelope 20 s after the deep
+// inflection) does not. Checked against the moment balance worked by hand: the trimmed glider is
+// level at mid-travel, so at zero pitch g = -1 + rho g E x_e / (m_mm g travel / 2) at both.
+TEST(Optimize, MovingMassTurnsTheSeedsStrokeButNotTheOldOptimums) {
+  const OptimizeSpec spec = spec_from(R"(
+optimize:
+  variables:
+    - {key: mission.yoyo.pitch_deg, min: 15, max: 55}
+    - {key: vehicle.buoyancy_engine.range_m3, min: 0.0002, max: 0.0024}
+  objective: {maximize: range_km}
+)");
+  const io::SimRun run = io::read_sim_run(base());
+  const sim::Model& m = run.model;
+  const vehicle::Vehicle& v = *m.vehicle;
+  const double x_e = v.buoyancy_engine.r_m.x();
+  ASSERT_GT(x_e, 0.5);  // the engine in the nose, ~0.6 m ahead of the CB
+  const double authority = v.moving_mass.mass_kg * kGravity * 0.5 * (0.15);
+  const auto expected = [&](double E, double z) {
+    return -1.0 + m.ocean->water_at(z).density_kg_m3 * kGravity * E * x_e / authority;
+  };
+  const Evaluation seed = evaluate_candidate(base(), spec, {35.0, 0.0006});
+  ASSERT_TRUE(seed.evaluated) << seed.reason;
+  const double seed_deep = seed.metrics["moving_mass_turns_deep_g"].get<double>();
+  const double seed_shallow = seed.metrics["moving_mass_turns_shallow_g"].get<double>();
+  EXPECT_NEAR(seed_deep, expected(0.0006, 60.0), 0.01);
+  EXPECT_NEAR(seed_shallow, expected(0.0006, 10.0), 0.01);
+  EXPECT_LT(seed_deep, -0.4);
+  EXPECT_LT(seed_shallow, -0.4);
+  for (const auto& [n, g] : seed.g)
+    if (n == "moving_mass_trims") {
+      EXPECT_LT(g, 0.0);
+    }
+  const Evaluation old = evaluate_candidate(base(), spec, {27.6757, 0.00158319});
+  ASSERT_TRUE(old.evaluated) << old.reason;
+  const double old_deep = old.metrics["moving_mass_turns_deep_g"].get<double>();
+  const double old_shallow = old.metrics["moving_mass_turns_shallow_g"].get<double>();
+  EXPECT_NEAR(old_deep, expected(0.00158319, 60.0), 0.01);
+  EXPECT_NEAR(old_shallow, expected(0.00158319, 10.0), 0.01);
+  EXPECT_GT(old_deep, 0.2);
+  EXPECT_GT(old_shallow, 0.2);
+  EXPECT_FALSE(old.feasible);
+  bool named = false;
+  for (const auto& [n, g] : old.g)
+    if (n == "moving_mass_trims") {
+      named = true;
+      EXPECT_GT(g, 0.2);
+    }
+  EXPECT_TRUE(named);
+}
+
 #if !defined(__SANITIZE_ADDRESS__)
 TEST(Optimize, ParetoFrontIsTheNonDominatedSet) {
   const OptimizeSpec spec = spec_from(R"(

@@ -279,6 +279,31 @@ Evaluation evaluate_candidate(const io::RunTree& base, const OptimizeSpec& spec,
         const double xm = s->moving_mass_position_m.value_or(0.0);
         worst = std::max(worst, std::max(xm - travel.x_max_m, travel.x_min_m - xm) / span);
       }
+      e.metrics["moving_mass_trims_steady_g"] = worst;
+      // The inflections: the controller moves the mass towards the new pitch at once while the
+      // engine still holds the old phase's volume for E / q (tens of seconds). The mass at its
+      // stop must then turn the glider the new way against that volume's moment, which sits
+      // at the engine (r_e, in the nose): the gravity-buoyancy moment at zero pitch
+      // (steady_glide.hpp's M_gb at theta = 0, Leonard & Graver 2001, sec. IV),
+      //   M0 = -g m x_g(x_stop) + rho g (V_d x_b + dV_old x_e),
+      // nose-up (> 0) at the deep inflection (dV_old = -E, the mass aft at x_min) and nose-down
+      // (< 0) at the shallow one (dV_old = +E, the mass forward at x_max); normalised by the
+      // mass's authority from mid-travel, m_mm g (x_max - x_min) / 2.
+      const vehicle::MovingMass& mm = v.moving_mass;
+      const double authority = travel.mass_kg * kGravity * 0.5 * span;
+      const auto moment_at_zero_pitch = [&](double x_mm, double dV, double rho_z) {
+        const Vector3 rg =
+            vehicle::center_of_gravity(v, vehicle::moving_mass_position(mm, x_mm, 0.0));
+        return -kGravity * v.mass_kg() * rg.x() +
+               rho_z * kGravity *
+                   (v.displaced_volume_m3 * v.r_b_m.x() + dV * v.buoyancy_engine.r_m.x());
+      };
+      const double g_deep = -moment_at_zero_pitch(travel.x_min_m, -E, w2.density_kg_m3) / authority;
+      const double g_shallow =
+          moment_at_zero_pitch(travel.x_max_m, E, w1.density_kg_m3) / authority;
+      e.metrics["moving_mass_turns_deep_g"] = g_deep;
+      e.metrics["moving_mass_turns_shallow_g"] = g_shallow;
+      worst = std::max({worst, g_deep, g_shallow});
       e.g.emplace_back("moving_mass_trims", worst);
     }
     if (spec.engine_reverses)
@@ -506,9 +531,31 @@ OptimizeResult optimize(const io::RunTree& base, const OptimizeSpec& spec,
       if (lowest > 0)
         unmet.push_back(fmt::format("{} (at best {:+.3g} of its limit)", name, lowest));
     }
+    // Constraints each met somewhere but never together: name those that no candidate meeting
+    // all the others meets, with the best value each reached there.
+    std::vector<std::string> conflicting;
+    if (unmet.empty())
+      for (std::size_t c = 0; c < n_con; ++c) {
+        double lowest = std::numeric_limits<double>::infinity();
+        std::string name;
+        for (const auto& e : r.history) {
+          if (!e.evaluated || e.g.size() != n_con) continue;
+          bool others = true;
+          for (std::size_t k = 0; k < n_con; ++k)
+            if (k != c && e.g[k].second > 0) others = false;
+          if (!others) continue;
+          lowest = std::min(lowest, e.g[c].second);
+          name = e.g[c].first;
+        }
+        if (lowest > 0 && std::isfinite(lowest))
+          conflicting.push_back(fmt::format("{} (at best {:+.3g} of its limit)", name, lowest));
+      }
     if (!any_evaluated)
       r.infeasible_reason =
           fmt::format("no candidate could be evaluated; the best sample: {}", best->reason);
+    else if (!conflicting.empty())
+      r.infeasible_reason = fmt::format("no candidate meeting the other constraints meets: {}",
+                                        fmt::join(conflicting, "; "));
     else if (unmet.empty())
       r.infeasible_reason = "no evaluated candidate meets every constraint at once";
     else
