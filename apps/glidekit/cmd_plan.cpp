@@ -1,10 +1,12 @@
 // glidekit plan: fly a mission (mission:, waypoints) segment by segment through the 6-DOF and
 // report when it arrives at each waypoint, with how much energy, steering what heading.
 //
-//   glidekit plan [RUN.yaml] [--set K=V] [--out DIR] [--json]
+//   glidekit plan [RUN.yaml] [--set K=V] [--out DIR] [--og1 FILE.nc] [--json]
 // Text: per waypoint ETA (UTC), distance, energy, battery left, margins, mean heading steered,
 // mean estimated and true depth-averaged current; the per-dive table; the verdict. --out DIR:
-// plan.json, dives.csv, track.geojson (`glidekit plot DIR` draws them). Progress on stderr
+// plan.json, dives.csv, track.geojson, and bathymetry.json with a bathymetry grid (`glidekit
+// plot DIR` draws them). --og1 FILE.nc: the mission as an OG1.0 trajectory (the track, the
+// surfacings and their fixes, each segment's depth-averaged current). Progress on stderr
 // when it is a terminal. Exit 0 when the mission was planned (reached or not: the verdict says
 // which), 1 when the flight left its envelope, 2 for bad input (a run without waypoints too).
 #include <fmt/format.h>
@@ -18,6 +20,7 @@
 #include "common.hpp"
 #include "glidekit/core/error.hpp"
 #include "glidekit/io/mission_output.hpp"
+#include "glidekit/io/og1_output.hpp"
 #include "glidekit/io/output.hpp"
 #include "glidekit/io/sim_config.hpp"
 #include "glidekit/mission/mission.hpp"
@@ -30,6 +33,7 @@ namespace {
 struct Options {
   RunOptions run;
   std::string out;
+  std::string og1;
 };
 
 std::string or_dash(const nlohmann::json& j, const char* fmt_spec) {
@@ -69,6 +73,10 @@ int plan(const Options& o) {
   if (tty) std::fprintf(stderr, "\r%60s\r", "");
   std::vector<std::filesystem::path> written;
   if (!o.out.empty()) written = io::write_mission_outputs(o.out, run.model, p, r);
+  if (!o.og1.empty()) {
+    io::write_og1_netcdf(o.og1, run.model, io::mission_og1_series(run.model, r));
+    written.emplace_back(o.og1);
+  }
 
   const nlohmann::json doc = io::plan_json(run.model, p, r);
   if (o.run.json) {
@@ -94,6 +102,17 @@ int plan(const Options& o) {
           or_dash(w["heading_deg"], "{:.1f}"), w["dac_est_east_m_s"].get<double>(),
           w["dac_est_north_m_s"].get<double>(), w["dac_true_east_m_s"].get<double>(),
           w["dac_true_north_m_s"].get<double>());
+    }
+    for (const auto& w : doc["waypoints"]) {
+      if (!w["reached"].get<bool>()) continue;
+      const auto& c = w["confirmed_by_fix"];
+      fmt::print("  {}: reached by {}; {}, true miss {:.0f} m\n", w["name"].get<std::string>(),
+                 w["reached_by"].get<std::string>(),
+                 c.is_null() ? std::string("no fix followed")
+                             : fmt::format("{} by the next fix ({:.0f} m from it)",
+                                           c.get<bool>() ? "confirmed" : "NOT confirmed",
+                                           w["confirm_error_m"].get<double>()),
+                 w["true_miss_m"].get<double>());
     }
     fmt::print("  dives (surfacing to surfacing):\n");
     fmt::print("  {:>4} {:>3} {:<20} {:>9} {:>10} {:>8} {:>15} {:>15} {:>6} {:>7} {:>8}\n", "dive",
@@ -127,7 +146,10 @@ const bool registered = register_command(
            "flight model underwater, the depth-averaged current from its GPS fixes, the "
            "heading corrected for that estimate (docs/missions.md).");
        add_run_options(sub, o->run);
-       sub.add_option("--out", o->out, "Write plan.json, dives.csv and track.geojson into DIR");
+       sub.add_option("--out", o->out,
+                      "Write plan.json, dives.csv, track.geojson (and bathymetry.json) into DIR");
+       sub.add_option("--og1", o->og1,
+                      "Also write the mission as an OceanGliders 1.0 (OG1.0) trajectory NetCDF");
        return [o] { return plan(*o); };
      }});
 

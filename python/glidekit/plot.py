@@ -22,6 +22,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.ticker  # noqa: E402
 import numpy as np  # noqa: E402
 
 DPI = 200
@@ -856,16 +857,35 @@ def _lonlat_to_km(lon, lat, lon0, lat0):
 
 
 def plot_mission_map(track: Mapping[str, Any], plan: Mapping[str, Any] | None = None,
-                     path: str | os.PathLike | None = None):
+                     path: str | os.PathLike | None = None,
+                     bathymetry: Mapping[str, Any] | None = None):
     """Plan view of a `glidekit plan --out` folder: the track (track.geojson), the waypoints
     with their arrival radii, and at each surfacing the estimated and the true depth-averaged
-    current as arrows (km east/north of the start)."""
+    current as arrows (km east/north of the start); with the run's bathymetry grid
+    (bathymetry.json) the water depth as contours labelled in metres."""
     feats = track["features"]
     line = next(f for f in feats if f["properties"].get("kind") == "track")
     xy = np.asarray(line["geometry"]["coordinates"], dtype=float)
     lon0, lat0 = xy[0]
     e, n = _lonlat_to_km(xy[:, 0], xy[:, 1], lon0, lat0)
     fig, ax = plt.subplots(figsize=(8, 6))
+    if bathymetry:
+        glon = np.asarray(bathymetry["longitude_deg"], dtype=float)
+        glat = np.asarray(bathymetry["latitude_deg"], dtype=float)
+        depth = np.asarray(bathymetry["depth_m"], dtype=float)
+        if depth.shape != (glat.size, glon.size):
+            raise ValueError(f"bathymetry.json: depth_m is {depth.shape}, "
+                             f"expected ({glat.size}, {glon.size})")
+        wet = depth[depth > 0]
+        if wet.size and np.ptp(depth) > 0:
+            ge, gn = _lonlat_to_km(*np.meshgrid(glon, glat), lon0, lat0)
+            levels = matplotlib.ticker.MaxNLocator(nbins=7).tick_values(wet.min(), wet.max())
+            levels = [lv for lv in levels if wet.min() <= lv <= wet.max() and lv > 0]
+            if levels:
+                cs = ax.contour(ge, gn, depth, levels=levels, colors="tab:cyan",
+                                linewidths=0.8)
+                ax.clabel(cs, fmt="%g m", fontsize=7)
+                ax.plot([], [], "-", color="tab:cyan", lw=0.8, label="water depth (m)")
     ax.plot(e, n, "-", color="0.3", lw=1, label="track (true)")
     ax.plot(e[0], n[0], "ks", label="start")
     for f in feats:
@@ -1002,8 +1022,10 @@ def plot_run_dir(folder: str | os.PathLike, log=print, depth: int = 2) -> list[P
     if (d / "track.geojson").is_file():  # glidekit plan --out
         track = load(d / "track.geojson", read_json)
         plan = load(d / "plan.json", read_json) if (d / "plan.json").is_file() else None
+        bathy = (load(d / "bathymetry.json", read_json)
+                 if (d / "bathymetry.json").is_file() else None)
         if track:
-            draw("mission_map.png", plot_mission_map, track, plan)
+            draw("mission_map.png", plot_mission_map, track, plan, bathymetry=bathy)
     if (d / "dives.csv").is_file():
         dives = load(d / "dives.csv", read_csv)
         if dives:
@@ -1033,7 +1055,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         print("usage: python3 -m glidekit.plot RUN_DIR\n\n"
               "Draws every figure the folder's results support (time_series.csv, ocean.json,\n"
               "*ocean*.csv, *steady*.json, *steady*.csv, *sweep*.csv, *montecarlo*.csv,\n"
-              "*propulsion*.json, fit.csv, pareto-*.csv, track.geojson, dives.csv) as\n"
+              "*propulsion*.json, fit.csv, pareto-*.csv, track.geojson, bathymetry.json,\n"
+              "dives.csv) as "
               "PNGs into the folder.",
               file=sys.stderr if len(args) != 1 else sys.stdout)
         return 0 if args and args[0] in ("-h", "--help") else 2

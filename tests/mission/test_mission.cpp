@@ -80,10 +80,20 @@ TEST(Mission, EastAgainstACurrentFromTheNorth) {
     EXPECT_NEAR(d.dac_est_north_m_s, d.dac_true_north_m_s, 0.05) << "dive " << d.number;
     EXPECT_NEAR(d.dac_est_east_m_s, d.dac_true_east_m_s, 0.05) << "dive " << d.number;
   }
-  // Energy carried across the segments: the waypoint's energy is the sum of the dives'.
-  double e = 0;
-  for (const auto& d : r.dives) e += d.energy_j;
-  EXPECT_NEAR(w.energy_j, e, 1e-6 * e);
+  // Energy carried across the segments: the mission's energy is the sum of the dives'; the
+  // waypoint's, at its arrival, is that of the dives before the one it was reached on, plus a
+  // part of that one (all of it, surfacing included, when reached by the fix).
+  double e = 0, before = 0;
+  for (const auto& d : r.dives) {
+    if (d.t_end_s < w.t_s) before += d.energy_j;
+    e += d.energy_j;
+  }
+  EXPECT_GT(w.energy_j, before);
+  EXPECT_LE(w.energy_j, e * (1 + 1e-9));
+  if (w.reached_by == "GPS fix") {
+    EXPECT_NEAR(w.energy_j, e, 1e-6 * e);
+  }
+  EXPECT_NEAR(r.energy_used_j, e, 1e-6 * e);
   EXPECT_NEAR(r.battery_left_j, r.battery_usable_j - e, 1e-6 * e);
 }
 
@@ -100,22 +110,67 @@ TEST(Mission, SouthWestWithACurrentFromTheSide) {
   const auto& p = f.run.mission.waypoints;
   EXPECT_LT(p[0].north_m, -2000);
   EXPECT_LT(p[0].east_m, -2000);
-  // The fix at each arrival is inside the radius.
+  // Each arrival has the next fix's word on it: a fix inside the radius, or (reached by dead
+  // reckoning underwater) the segment's track re-reckoned with the fix's current, whose
+  // closest approach is at the radius (the switch happens on the circle) within what dead
+  // reckoning misses by, and agrees with the true track's closest approach.
   for (std::size_t i = 0; i < 2; ++i) {
     const auto& wr = r.waypoints[i];
     ASSERT_TRUE(wr.reached);
-    const mission::DiveRecord* last = nullptr;
-    for (const auto& d : r.dives)
-      if (d.waypoint == static_cast<int>(i)) last = &d;
-    ASSERT_NE(last, nullptr);
-    EXPECT_LE(std::hypot(last->end_north_m - p[i].north_m, last->end_east_m - p[i].east_m),
-              p[i].radius_m);
+    ASSERT_TRUE(wr.confirmed_by_fix.has_value()) << i;
+    EXPECT_EQ(*wr.confirmed_by_fix, wr.confirm_error_m <= p[i].radius_m) << i;
+    EXPECT_LT(wr.confirm_error_m, p[i].radius_m + 100.0) << i;
+    EXPECT_NEAR(wr.confirm_error_m, wr.true_miss_m, 100.0) << i;
   }
   // The current comes from the glider's left on the first leg (bearing ~223 deg): it steers
   // left of the bearing, i.e. a heading below it, and the second leg right of its bearing.
   const double b0 = std::atan2(p[0].east_m, p[0].north_m) * 180 / kPi + 360;
   EXPECT_LT(heading_deg(r, 0), b0 - 5);
   EXPECT_GT(heading_deg(r, 1), b0 - 180 + 5);
+}
+
+TEST(Mission, DogLegSwitchesUnderwaterAndReAims) {
+  // A dog-leg off the easy axis: north-east 2.8 km, then south-east 2.8 km, with a 0.15 m/s
+  // current flowing west (from the glider's left on the first leg, its right on the second).
+  // The first waypoint is reached by dead reckoning underwater and the glider re-aims there,
+  // without surfacing; the next fix confirms the arrival.
+  const Flown f = fly("{type: uniform, speed_m_s: 0.15, direction_deg: 270}",
+                      "  surface_every_h: 1\n"
+                      "  waypoints:\n"
+                      "    - {name: NE, x_m: 2000, y_m: 2000, radius_m: 300}\n"
+                      "    - {name: SE, x_m: 4000, y_m: 0, radius_m: 300}\n");
+  const auto& r = f.r;
+  ASSERT_TRUE(r.reached_all) << r.end_reason;
+  const auto& p = f.run.mission.waypoints;
+  const auto& ne = r.waypoints[0];
+  ASSERT_TRUE(ne.reached);
+  EXPECT_EQ(ne.reached_by, "dead reckoning");
+  // Underwater: the arrival falls strictly inside a dive, and that dive re-aimed once.
+  const mission::DiveRecord* at = nullptr;
+  for (const auto& d : r.dives)
+    if (d.t_start_s < ne.t_s && ne.t_s < d.t_end_s) at = &d;
+  ASSERT_NE(at, nullptr) << "NE reached at a surfacing, not underwater";
+  ASSERT_EQ(at->reaim_heading_rad.size(), 1U);
+  // Re-aimed at SE from NE (bearing 135 deg); the current from the left (east) on this leg
+  // makes it crab east of the bearing, into the current: a heading below 135 deg.
+  const double h = at->reaim_heading_rad[0] * 180 / kPi;
+  EXPECT_GT(h, 95.0);
+  EXPECT_LT(h, 135.0);
+  // The glider was where it thought: the true track passed the waypoint at about the radius
+  // (the switch happens on the circle; dead reckoning errs by tens of metres), and the track
+  // re-reckoned with the next fix's current agrees with the truth within 60 m.
+  EXPECT_LT(ne.true_miss_m, p[0].radius_m + 100.0);
+  ASSERT_TRUE(ne.confirmed_by_fix.has_value());
+  EXPECT_EQ(*ne.confirmed_by_fix, ne.confirm_error_m <= p[0].radius_m);
+  EXPECT_NEAR(ne.confirm_error_m, ne.true_miss_m, 60.0);
+  // SE last: reached (by dead reckoning or by the fix), with a fix's word on it.
+  const auto& se = r.waypoints[1];
+  ASSERT_TRUE(se.reached);
+  EXPECT_GT(se.t_s, ne.t_s);
+  ASSERT_TRUE(se.confirmed_by_fix.has_value());
+  EXPECT_LT(se.confirm_error_m, p[1].radius_m + 100.0);
+  // Two legs of 2.83 km at the speed made good (~0.45 m/s) and the surfacings: under 6 h.
+  EXPECT_LT(r.t_end_s, 6 * 3600.0);
 }
 
 TEST(Mission, CurrentStrongerThanTheGliderEndsWithAVerdict) {

@@ -463,3 +463,55 @@ def test_montecarlo_figure(tmp_path):
     marks = [ln.get_xdata()[0] for ln in visible[2].lines]
     np.testing.assert_allclose(marks, np.percentile([30, 28, 31], [5, 50, 95]))
     plt.close(fig)
+
+
+def test_mission_map_draws_the_bathymetry_in_metres(cli, tmp_path):
+    """`glidekit plan --out` over a bathymetry grid writes bathymetry.json (the grid about the
+    track, depth positive down); `glidekit plot` draws it on mission_map.png as depth contours
+    labelled in metres. The grid: tests/data/bathymetry/slope.cdl (39-261 m, deepening south)."""
+    cdl = os.path.join(os.path.dirname(__file__), "..", "data", "bathymetry", "slope.cdl")
+    nc = tmp_path / "slope.nc"
+    subprocess.run(["ncgen", "-k", "classic", "-o", str(nc), cdl], check=True)
+    run = tmp_path / "run.yaml"
+    run.write_text(
+        "vehicle: {builtin: east-sea-60kg}\n"
+        "ocean:\n"
+        "  latitude_deg: 37.5\n"
+        "  longitude_deg: 130.9\n"
+        "  profile: {builtin: east-sea-summer}\n"
+        f"  bathymetry: {{file: '{nc}', outside: clamp}}\n"
+        "mission:\n"
+        "  yoyo: {climb_depth_m: 10, dive_depth_m: 100, pitch_deg: 35}\n"
+        "  start_utc: 2026-06-01T00:00:00Z\n"
+        "  waypoints: [{name: E, x_m: 600, y_m: 0, radius_m: 200}]\n"
+        "simulation: {builtin: default}\n"
+        "output: {builtin: default}\n")
+    out = tmp_path / "plan"
+    r = cli.run("plan", run, "--out", out)
+    assert f"wrote {out / 'bathymetry.json'}" in r.stdout
+    bathy = plot.read_json(out / "bathymetry.json")
+    assert bathy["latitude_deg"] == [37.49, 37.5, 37.51]
+    assert bathy["longitude_deg"] == [130.89, 130.9, 130.91]
+    assert bathy["depth_m"] == [[261, 261, 261], [150, 150, 150], [39, 39, 39]]
+    r = cli.run("plot", out)
+    assert_png(out / "mission_map.png")
+    assert f"wrote {out / 'mission_map.png'}" in r.stdout
+    fig = plot.plot_mission_map(plot.read_json(out / "track.geojson"),
+                                plot.read_json(out / "plan.json"), bathymetry=bathy)
+    ax = fig.axes[0]
+    # The contour labels: depths in metres within the grid's 39-261 m, and (the slope deepens
+    # southwards) each deeper label further south than the shallower ones.
+    labelled = sorted((float(t.get_text()[:-2]), t.get_position()[1])
+                      for t in ax.texts if t.get_text().endswith(" m"))
+    assert len(labelled) >= 3, [t.get_text() for t in ax.texts]
+    assert all(39 <= z <= 261 for z, _ in labelled)
+    assert all(n0 > n1 for (_, n0), (_, n1) in zip(labelled, labelled[1:]))
+    # 150 m is under the start (north 0): the labels bracket it.
+    assert labelled[0][1] > 0 > labelled[-1][1]
+    assert "water depth (m)" in legend_texts(ax)
+    plt.close(fig)
+    # Without a bathymetry (no bathymetry.json), no contours.
+    fig = plot.plot_mission_map(plot.read_json(out / "track.geojson"))
+    assert not [t for t in fig.axes[0].texts if t.get_text().endswith(" m")]
+    assert "water depth (m)" not in legend_texts(fig.axes[0])
+    plt.close(fig)

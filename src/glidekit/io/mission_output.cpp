@@ -2,8 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 #include "glidekit/io/output.hpp"
 #include "glidekit/io/utc_time.hpp"
@@ -36,22 +38,113 @@ double safe_div(double a, double b) {
 }  // namespace
 
 std::vector<std::string> mission_output_names() {
-  return {"plan.json", "dives.csv", "track.geojson"};
+  return {"plan.json", "dives.csv", "track.geojson", "bathymetry.json"};
+}
+
+json bathymetry_json(const sim::Model& m, const mission::MissionResult& r) {
+  if (!m.ocean || !m.ocean->bathymetry()) return nullptr;
+  const ocean::Bathymetry& b = *m.ocean->bathymetry();
+  const ocean::BathymetryGrid& g = b.grid();  // axes increasing
+  double la0 = 90, la1 = -90, lo0 = 1e9, lo1 = -1e9;
+  for (const mission::TrackPoint& t : r.track) {
+    const ocean::Geodetic q = geo(m, t.north_m, t.east_m);
+    la0 = std::min(la0, q.latitude_deg);
+    la1 = std::max(la1, q.latitude_deg);
+    lo0 = std::min(lo0, q.longitude_deg);
+    lo1 = std::max(lo1, q.longitude_deg);
+  }
+  // The track's box with a margin of a quarter of its span (at least 0.01 degrees, ~1 km),
+  // then one grid cell more on each side; the grid's longitudes in its own convention.
+  const double mla = std::max(0.25 * (la1 - la0), 0.01), mlo = std::max(0.25 * (lo1 - lo0), 0.01);
+  const double shift =
+      360.0 *
+      std::round((0.5 * (g.longitude_deg.front() + g.longitude_deg.back()) - 0.5 * (lo0 + lo1)) /
+                 360.0);
+  const auto span = [](const std::vector<double>& ax, double lo, double hi) {
+    std::size_t i0 = 0, i1 = ax.size() - 1;
+    while (i0 + 1 < ax.size() && ax[i0 + 1] < lo) ++i0;
+    while (i1 > i0 + 1 && ax[i1 - 1] > hi) --i1;
+    return std::pair<std::size_t, std::size_t>{i0, i1};
+  };
+  const auto [a0, a1] = span(g.latitude_deg, la0 - mla, la1 + mla);
+  const auto [o0, o1] = span(g.longitude_deg, lo0 + shift - mlo, lo1 + shift + mlo);
+  // At most about 150 samples per axis (a stride; the plot needs contours, not soundings).
+  const std::size_t sa = std::max<std::size_t>(1, (a1 - a0) / 150 + 1);
+  const std::size_t so = std::max<std::size_t>(1, (o1 - o0) / 150 + 1);
+  const std::size_t nlon = g.longitude_deg.size();
+  json lat = json::array(), lon = json::array(), depth = json::array();
+  for (std::size_t j = o0; j <= o1; j += so) lon.push_back(g.longitude_deg[j] - shift);
+  for (std::size_t i = a0; i <= a1; i += sa) {
+    lat.push_back(g.latitude_deg[i]);
+    json row = json::array();
+    for (std::size_t j = o0; j <= o1; j += so) row.push_back(-g.elevation_m[i * nlon + j]);
+    depth.push_back(row);
+  }
+  return {{"source", g.source},
+          {"stride", {sa, so}},
+          {"latitude_deg", lat},
+          {"longitude_deg", lon},
+          {"depth_m", depth}};
+}
+
+Og1Series mission_og1_series(const sim::Model& m, const mission::MissionResult& r) {
+  Og1Series s;
+  for (const mission::TrackPoint& t : r.track) {
+    const ocean::Geodetic g = geo(m, t.north_m, t.east_m);
+    s.time_s.push_back(t.t_s);
+    s.latitude_deg.push_back(g.latitude_deg);
+    s.longitude_deg.push_back(g.longitude_deg);
+    s.depth_m.push_back(t.depth_m);
+    s.roll_deg.push_back(t.roll_rad * kRadToDeg);
+    s.pitch_deg.push_back(t.pitch_rad * kRadToDeg);
+    s.heading_deg.push_back(t.yaw_rad * kRadToDeg);
+    const ocean::WaterProperties w =
+        m.ocean ? m.ocean->water_at(std::max(t.depth_m, 0.0)) : m.dyn.water.at(t.depth_m);
+    s.temperature_c.push_back(w.temperature_c);
+    s.salinity_psu.push_back(w.salinity_psu);
+    s.phase.push_back(t.phase);
+    if (t.gps_fix) s.gps_rows.push_back(s.time_s.size() - 1);
+  }
+  // Each segment's estimate on the row of its surfacing fix (none when it ended underwater).
+  std::size_t from = 0;
+  for (const mission::DiveRecord& d : r.dives) {
+    for (std::size_t i = from; i < r.track.size(); ++i) {
+      if (!r.track[i].gps_fix || r.track[i].t_s != d.t_end_s) continue;
+      const ocean::Geodetic g =
+          geo(m, 0.5 * (d.start_north_m + d.end_north_m), 0.5 * (d.start_east_m + d.end_east_m));
+      s.dacs.push_back({i, 0.5 * (d.t_start_s + d.t_end_s), g.latitude_deg, g.longitude_deg,
+                        d.dac_est_east_m_s, d.dac_est_north_m_s});
+      from = i + 1;
+      break;
+    }
+  }
+  s.source =
+      "glidekit plan (6-DOF segments, Fossen 2021; the glider's dead reckoning and GPS fixes): "
+      "a modelled mission, not measurements";
+  return s;
 }
 
 std::string plan_verdict(const mission::MissionParams& p, const mission::MissionResult& r) {
+  std::size_t unconfirmed = 0;
+  for (const auto& w : r.waypoints)
+    unconfirmed += w.reached && w.confirmed_by_fix && !*w.confirmed_by_fix ? 1 : 0;
+  const std::string note =
+      unconfirmed == 0
+          ? std::string()
+          : fmt::format(" ({} reached by dead reckoning and not confirmed by the next fix)",
+                        unconfirmed);
   if (r.reached_all)
     return fmt::format(
         "reached all {} waypoints in {:.1f} h with {:.0f} % of the usable battery "
-        "left",
+        "left{}",
         p.waypoints.size(), r.t_end_s / 3600.0,
-        100 * safe_div(r.battery_left_j, r.battery_usable_j));
+        100 * safe_div(r.battery_left_j, r.battery_usable_j), note);
   std::size_t reached = 0;
   for (const auto& w : r.waypoints) reached += w.reached ? 1 : 0;
   const std::string next =
       reached < p.waypoints.size() ? p.waypoints[reached].name : std::string("?");
-  return fmt::format("NOT REACHED: {} of {} waypoints; '{}' not reached: {}", reached,
-                     p.waypoints.size(), next, r.end_reason);
+  return fmt::format("NOT REACHED: {} of {} waypoints; '{}' not reached: {}{}", reached,
+                     p.waypoints.size(), next, r.end_reason, note);
 }
 
 json plan_json(const sim::Model& m, const mission::MissionParams& p,
@@ -86,6 +179,10 @@ json plan_json(const sim::Model& m, const mission::MissionParams& p,
     j["radius_m"] = w.radius_m;
     j["distance_m"] = wr.distance_m;
     j["reached"] = wr.reached;
+    j["reached_by"] = wr.reached ? json(wr.reached_by) : json(nullptr);
+    j["confirmed_by_fix"] = wr.confirmed_by_fix ? json(*wr.confirmed_by_fix) : json(nullptr);
+    j["confirm_error_m"] = wr.confirmed_by_fix ? json(wr.confirm_error_m) : json(nullptr);
+    j["true_miss_m"] = wr.reached ? json(wr.true_miss_m) : json(nullptr);
     j["eta_utc"] = wr.reached ? utc(p, wr.t_s) : json(nullptr);
     j["elapsed_s"] = wr.reached ? json(wr.t_s) : json(nullptr);
     j["energy_j"] = wr.reached ? json(wr.energy_j) : json(nullptr);
@@ -238,8 +335,15 @@ std::vector<std::filesystem::path> write_mission_outputs(const std::filesystem::
   write_json_atomic(set.temp_file("plan.json"), plan_json(m, p, r));
   write_text_atomic(set.temp_file("dives.csv"), dives_csv(m, p, r));
   write_json_atomic(set.temp_file("track.geojson"), track_geojson(m, p, r));
+  std::vector<std::filesystem::path> out{dir / "plan.json", dir / "dives.csv",
+                                         dir / "track.geojson"};
+  const json bathy = bathymetry_json(m, r);
+  if (!bathy.is_null()) {
+    write_json_atomic(set.temp_file("bathymetry.json"), bathy);
+    out.push_back(dir / "bathymetry.json");
+  }
   set.commit();
-  return {dir / "plan.json", dir / "dives.csv", dir / "track.geojson"};
+  return out;
 }
 
 }  // namespace glidekit::io

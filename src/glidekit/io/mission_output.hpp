@@ -2,7 +2,10 @@
 // per-dive table (the glider's surface dialog) as CSV, and the track and waypoints as GeoJSON
 // (RFC 7946: WGS84 longitude, latitude). Positions through the run's ocean::LocalFrame.
 //
-//   write_mission_outputs(dir, ...)   plan.json, dives.csv, track.geojson in DIR (atomic set)
+//   write_mission_outputs(dir, ...)   plan.json, dives.csv, track.geojson in DIR (atomic set),
+//                                     and bathymetry.json when the run has a bathymetry grid
+//                                     (the grid about the track, for the plan view's contours)
+//   mission_og1_series(...)           the track as an OG1.0 trajectory (io/og1_output.hpp)
 #pragma once
 
 #include <filesystem>
@@ -10,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "glidekit/io/og1_output.hpp"
 #include "glidekit/mission/mission.hpp"
 #include "glidekit/sim/model.hpp"
 
@@ -31,7 +35,16 @@ std::string dives_csv(const sim::Model& m, const mission::MissionParams& p,
 /// Track (LineString) and waypoints and surfacings (Points) as a GeoJSON FeatureCollection.
 nlohmann::json track_geojson(const sim::Model& m, const mission::MissionParams& p,
                              const mission::MissionResult& r);
-/// plan.json, dives.csv, track.geojson into `dir` (io::OutputDir: written beside, swapped in).
+/// The run's bathymetry grid about the track (its box with a margin, at most ~150 samples per
+/// axis): {source, stride, latitude_deg, longitude_deg, depth_m[lat][lon]} (depth positive
+/// down); null without a bathymetry grid.
+nlohmann::json bathymetry_json(const sim::Model& m, const mission::MissionResult& r);
+/// The mission's track as an OG1.0 trajectory: the track samples (every track_interval_s
+/// underwater), the surfacings with their GPS fixes (at the surfacing and before the next
+/// dive), and each segment's estimated depth-averaged current on its surfacing's row.
+Og1Series mission_og1_series(const sim::Model& m, const mission::MissionResult& r);
+/// plan.json, dives.csv, track.geojson (and bathymetry.json) into `dir` (io::OutputDir: written
+/// beside, swapped in).
 std::vector<std::filesystem::path> write_mission_outputs(const std::filesystem::path& dir,
                                                          const sim::Model& m,
                                                          const mission::MissionParams& p,

@@ -25,6 +25,7 @@ namespace {
 constexpr double kEpoch2000UnixS = 946684800.0;  // 2000-01-01T00:00:00Z
 constexpr double kFillPosition = -9999.9;        // OG1 minimal.cdl's _FillValue of positions
 constexpr double kFillTime = -1.0;               // and of times
+constexpr double kFillDac = -999.0;              // IOOS Glider DAC v2's _FillValue of u, v
 const char* const kOg1Vocabulary = "https://vocab.nerc.ac.uk/collection/OG1/current/";
 
 void check(int status, const std::string& what, const std::filesystem::path& path) {
@@ -61,45 +62,86 @@ std::size_t column(const sim::Data& d, const char* name) {
 
 }  // namespace
 
-void write_og1_netcdf(const std::filesystem::path& path, const sim::Model& m, const sim::Data& d) {
+Og1Series og1_series_from_run(const sim::Data& d) {
   const std::size_t n = d.columns.size();
   const std::size_t rows = n == 0 ? 0 : d.rows.size() / n;
   if (rows == 0)
     throw InputError("OG1 output: the run recorded no time series (simulation.record is off)");
-  const std::optional<double> run_start = run_start_utc(m);
-  const double start = run_start.value_or(kEpoch2000UnixS);
   const auto col = [&](const char* name) {
     const std::size_t k = column(d, name);
     std::vector<double> v(rows);
     for (std::size_t i = 0; i < rows; ++i) v[i] = d.rows[i * n + k];
     return v;
   };
-  const std::vector<double> t = col("time_s"), lat = col("latitude_deg"),
-                            lon = col("longitude_deg"), depth = col("depth_m"),
-                            roll = col("roll_deg"), pitch = col("pitch_deg"), yaw = col("yaw_deg"),
-                            temp = col("temperature_c"), psal = col("salinity_psu"),
-                            phase = col("phase");
+  Og1Series s;
+  s.time_s = col("time_s");
+  s.latitude_deg = col("latitude_deg");
+  s.longitude_deg = col("longitude_deg");
+  s.depth_m = col("depth_m");
+  s.roll_deg = col("roll_deg");
+  s.pitch_deg = col("pitch_deg");
+  s.heading_deg = col("yaw_deg");
+  s.temperature_c = col("temperature_c");
+  s.salinity_psu = col("salinity_psu");
+  const std::vector<double> phase = col("phase");
+  s.phase.resize(rows);
+  for (std::size_t i = 0; i < rows; ++i) s.phase[i] = static_cast<int>(std::lround(phase[i]));
+  // GPS fixes: the launch position, and the end when the run surfaced.
+  s.gps_rows.push_back(0);
+  if (rows > 1 && s.depth_m[rows - 1] <= 0.5 && s.phase[rows - 1] == 2)
+    s.gps_rows.push_back(rows - 1);
+  s.source = "glidekit simulate (6-DOF, Fossen 2021): a modelled trajectory, not measurements";
+  return s;
+}
+
+void write_og1_netcdf(const std::filesystem::path& path, const sim::Model& m, const sim::Data& d) {
+  write_og1_netcdf(path, m, og1_series_from_run(d));
+}
+
+void write_og1_netcdf(const std::filesystem::path& path, const sim::Model& m, const Og1Series& og) {
+  const std::size_t rows = og.time_s.size();
+  if (rows == 0) throw InputError("OG1 output: the trajectory has no samples");
+  for (const std::vector<double>* v :
+       {&og.latitude_deg, &og.longitude_deg, &og.depth_m, &og.roll_deg, &og.pitch_deg,
+        &og.heading_deg, &og.temperature_c, &og.salinity_psu})
+    if (v->size() != rows) throw RunError("OG1 output: the series' columns differ in length");
+  if (og.phase.size() != rows) throw RunError("OG1 output: the series' columns differ in length");
+  const std::optional<double> run_start = run_start_utc(m);
+  const double start = run_start.value_or(kEpoch2000UnixS);
+  const std::vector<double>&lat = og.latitude_deg, &lon = og.longitude_deg, &depth = og.depth_m,
+        &roll = og.roll_deg, &pitch = og.pitch_deg, &temp = og.temperature_c,
+        &psal = og.salinity_psu;
   std::vector<double> time(rows), pres(rows), heading(rows), lat_gps(rows, kFillPosition),
       lon_gps(rows, kFillPosition), time_gps(rows, kFillTime);
   std::vector<signed char> og1_phase(rows);
   for (std::size_t i = 0; i < rows; ++i) {
-    time[i] = start + t[i];
+    time[i] = start + og.time_s[i];
     // Sea pressure from the run's water column (the profile's depth <-> pressure, TEOS-10).
     pres[i] = m.ocean ? m.ocean->water_at(std::max(depth[i], 0.0)).pressure_dbar : depth[i];
-    heading[i] = std::fmod(yaw[i] + 360.0, 360.0);  // compass heading, 0-360 degrees
+    heading[i] = std::fmod(std::fmod(og.heading_deg[i], 360.0) + 360.0, 360.0);  // 0-360 degrees
     // actuators::Phase (0 dive, 1 climb, 2 surface) -> OG1 phase vocabulary (phase.md):
     // 2 descent, 1 ascent, 3 surfacing.
-    const int p = static_cast<int>(std::lround(phase[i]));
+    const int p = og.phase[i];
     og1_phase[i] = static_cast<signed char>(p == 0 ? 2 : (p == 1 ? 1 : 3));
   }
-  // GPS fixes: the launch position, and the end when the run surfaced.
-  const auto fix = [&](std::size_t i) {
+  for (const std::size_t i : og.gps_rows) {
+    if (i >= rows) throw RunError("OG1 output: a GPS fix beyond the series");
     lat_gps[i] = lat[i];
     lon_gps[i] = lon[i];
     time_gps[i] = time[i];
-  };
-  fix(0);
-  if (rows > 1 && depth[rows - 1] <= 0.5 && og1_phase[rows - 1] == 3) fix(rows - 1);
+  }
+  // The depth-averaged currents (IOOS Glider DAC v2's u, v, time_uv, lat_uv, lon_uv), one per
+  // underwater segment, on the row of the surfacing whose fix gave it; fill values elsewhere.
+  std::vector<double> dac_u(rows, kFillDac), dac_v(rows, kFillDac), dac_t(rows, kFillDac),
+      dac_lat(rows, kFillDac), dac_lon(rows, kFillDac);
+  for (const Og1Series::Dac& c : og.dacs) {
+    if (c.row >= rows) throw RunError("OG1 output: a depth-averaged current beyond the series");
+    dac_u[c.row] = c.east_m_s;
+    dac_v[c.row] = c.north_m_s;
+    dac_t[c.row] = start + c.time_s;
+    dac_lat[c.row] = c.latitude_deg;
+    dac_lon[c.row] = c.longitude_deg;
+  }
 
   const std::string code = platform_code(m.name);
   const std::string trajectory = code + "_" + compact_date(start);
@@ -140,9 +182,7 @@ void write_og1_netcdf(const std::filesystem::path& path, const sim::Model& m, co
     text(NC_GLOBAL, "date_created", created);
     text(NC_GLOBAL, "featureType", "trajectory");
     text(NC_GLOBAL, "Conventions", "CF-1.8, ACDD-1.3, OG-1.0");
-    text(NC_GLOBAL, "source",
-         "glidekit simulate (6-DOF, Fossen 2021): a modelled trajectory, "
-         "not measurements");
+    text(NC_GLOBAL, "source", og.source);
     text(NC_GLOBAL, "time_coverage_start", format_utc_time(time.front()));
     text(NC_GLOBAL, "time_coverage_end", format_utc_time(time.back()));
     number(NC_GLOBAL, "geospatial_lat_min", NC_DOUBLE, *std::min_element(lat.begin(), lat.end()));
@@ -229,12 +269,61 @@ void write_og1_netcdf(const std::filesystem::path& path, const sim::Model& m, co
     v = def_float("PSAL", psal, "Sea Water Salinity (the run's ocean profile)",
                   "sea_water_practical_salinity", "1");
     text(v, "vocabulary", std::string(kOg1Vocabulary) + "PSAL/");
-    v = def_float("GLIDER_PITCH", pitch, "glider pitch angle (positive nose up)", "platform_pitch",
+    // Attitude: the OG1 vocabulary's PITCH, ROLL, HEADING (NVS collection OG1; the OG1.0
+    // manual's issue 272 gives their definitions; CF standard names platform_pitch,
+    // platform_roll, platform_orientation).
+    v = def_float("PITCH", pitch, "pitch of the glider (positive nose up)", "platform_pitch",
                   "degrees");
-    v = def_float("GLIDER_ROLL", roll, "glider roll angle (positive starboard down)",
-                  "platform_roll", "degrees");
-    v = def_float("GLIDER_HEADING", heading, "glider heading (degrees true, clockwise from north)",
+    text(v, "vocabulary", std::string(kOg1Vocabulary) + "PITCH/");
+    v = def_float("ROLL", roll, "roll of the glider (positive starboard down)", "platform_roll",
+                  "degrees");
+    text(v, "vocabulary", std::string(kOg1Vocabulary) + "ROLL/");
+    v = def_float("HEADING", heading, "heading of the glider (clockwise from true north)",
                   "platform_orientation", "degrees");
+    text(v, "vocabulary", std::string(kOg1Vocabulary) + "HEADING/");
+    text(v, "comment",
+         "relative to true north: the simulation has no magnetic variation (OG1 HEADING is "
+         "defined against magnetic north)");
+    if (!og.dacs.empty()) {
+      // IOOS Glider DAC v2 (IOOS_Glider_NetCDF_v2.0.cdl): u, v, time_uv, lat_uv, lon_uv, here
+      // in OG1's capitals on N_MEASUREMENTS, set on each surfacing's row (as the GPS fixes).
+      const char* dac_comment =
+          "The depth-averaged current is an estimate of the net current measured while the "
+          "glider is underwater: the GPS fix at the surfacing against the glider's dead "
+          "reckoning through the water, over the whole underwater segment (one or more "
+          "dives), divided by its duration; set on the row of that surfacing, fill values "
+          "elsewhere. Simulated: the glider's own estimate, not the model's true current.";
+      const auto dac_var = [&](const char* name, const std::vector<double>& values,
+                               const char* long_name, const char* standard_name,
+                               const char* units) {
+        check(nc_def_var(nc, name, NC_DOUBLE, 1, &dim, &v), name, tmp);
+        text(v, "long_name", long_name);
+        text(v, "standard_name", standard_name);
+        text(v, "units", units);
+        number(v, "_FillValue", NC_DOUBLE, kFillDac);
+        text(v, "observation_type", "calculated");
+        text(v, "comment", dac_comment);
+        text(v, "coordinates", coords);
+        series.push_back({v, Series{name, NC_DOUBLE, &values}});
+      };
+      dac_var("U", dac_u, "Depth-Averaged Eastward Sea Water Velocity",
+              "eastward_sea_water_velocity", "m s-1");
+      number(v, "valid_min", NC_DOUBLE, -10.0);
+      number(v, "valid_max", NC_DOUBLE, 10.0);
+      dac_var("V", dac_v, "Depth-Averaged Northward Sea Water Velocity",
+              "northward_sea_water_velocity", "m s-1");
+      number(v, "valid_min", NC_DOUBLE, -10.0);
+      number(v, "valid_max", NC_DOUBLE, 10.0);
+      dac_var("TIME_UV", dac_t, "time of the depth-averaged current (middle of the segment)",
+              "time", "seconds since 1970-01-01T00:00:00Z");
+      text(v, "calendar", "gregorian");
+      dac_var("LATITUDE_UV", dac_lat,
+              "latitude of the depth-averaged current (middle of the segment's two fixes)",
+              "latitude", "degrees_north");
+      dac_var("LONGITUDE_UV", dac_lon,
+              "longitude of the depth-averaged current (middle of the segment's two fixes)",
+              "longitude", "degrees_east");
+    }
     int phase_var = -1;
     check(nc_def_var(nc, "PHASE", NC_BYTE, 1, &dim, &phase_var), "PHASE", tmp);
     text(phase_var, "long_name", "behavior of the glider at sea");

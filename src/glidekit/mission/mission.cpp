@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "glidekit/analysis/steady_glide.hpp"
 #include "glidekit/dynamics/dynamics.hpp"
@@ -83,10 +84,32 @@ MissionResult run_mission(const sim::Model& base, const MissionParams& p,
   double last_dist = std::numeric_limits<double>::infinity();
   double next_track_s = 0;
   const ocean::CurrentField* current = base.dyn.current;
-  const auto add_track = [&r](double ts, double n_, double e_, double z) {
-    r.track.push_back({ts, n_, e_, z});
+  // A surface point of the track (phase surface, level attitude, the last heading steered).
+  const auto add_surface = [&r](double ts, double n_, double e_, double yaw, bool gps) {
+    TrackPoint q{ts, n_, e_, 0.0};
+    q.yaw_rad = yaw;
+    q.phase = static_cast<int>(actuators::Phase::surface);
+    q.gps_fix = gps;
+    r.track.push_back(q);
   };
-  add_track(0, 0, 0, 0);
+  add_surface(0, 0, 0, 0, true);  // the launch fix
+  // A waypoint reached by dead reckoning waits for the next fix to be confirmed.
+  struct PendingDr {
+    std::size_t wp;
+  };
+  // The segment's dead-reckoned water track and true track, a sample per tick (the fix
+  // re-reckons the first with the current it gives; the second is the model's truth).
+  struct TrackSample {
+    double drn, dre, Tu, true_n, true_e;
+  };
+  const auto reach = [&](std::size_t i, double ts, double used_j, const char* by) {
+    WaypointResult& wr = r.waypoints[i];
+    wr.reached = true;
+    wr.reached_by = by;
+    wr.t_s = ts;
+    wr.energy_j = used_j;
+    wr.battery_left_j = bat.usable_j() - used_j;
+  };
 
   sim::Data d;
   while (true) {
@@ -100,8 +123,8 @@ MissionResult run_mission(const sim::Model& base, const MissionParams& p,
                                  p.max_mission_s / 86400.0);
       break;
     }
-    const Waypoint& w = p.waypoints[wp];
-    const Steer st = steer(w.north_m - pn, w.east_m - pe, U_nav, cn, ce);
+    const Steer st =
+        steer(p.waypoints[wp].north_m - pn, p.waypoints[wp].east_m - pe, U_nav, cn, ce);
 
     sim::Model m = base;
     m.control.heading.heading_rad = st.heading_rad;
@@ -126,7 +149,12 @@ MissionResult run_mission(const sim::Model& base, const MissionParams& p,
     rec.current_too_strong = st.current_too_strong;
     double drn = pn, dre = pe;  // dead reckoning through the water from the last fix
     double dr_dist = 0;
-    const double dist0 = norm2(w.north_m - pn, w.east_m - pe);
+    // The active waypoint's distance when it became active and the yos flown by then (the
+    // advance per yo of the overshoot rule is counted from there).
+    double dist0 = norm2(p.waypoints[wp].north_m - pn, p.waypoints[wp].east_m - pe);
+    long yos0 = 0;
+    std::vector<PendingDr> pending;
+    std::vector<TrackSample> segment;
     std::string stop;  // an abort or the end of the flight
     bool ended = false;
     double t_prev = d.t_s;
@@ -137,7 +165,8 @@ MissionResult run_mission(const sim::Model& base, const MissionParams& p,
       const Vector3 pos = dynamics::position(d.x);
       // Dead reckoning over the tick from the glider's own sensors (depth rate, compass) and
       // its flight model's glide angle for the phase.
-      const double psi = dynamics::euler_from_quaternion(dynamics::attitude(d.x))[2];
+      const Vector3 eul = dynamics::euler_from_quaternion(dynamics::attitude(d.x));
+      const double psi = eul[2];
       const double xi = d.act.phase == actuators::Phase::dive ? fm.xi_dive_rad : fm.xi_climb_rad;
       const double U = dead_reckoned_speed(d.dyn.p_dot.z(), xi);
       drn += U * std::cos(psi) * dt;
@@ -145,7 +174,12 @@ MissionResult run_mission(const sim::Model& base, const MissionParams& p,
       dr_dist += U * dt;
       rec.max_depth_m = std::max(rec.max_depth_m, pos.z());
       if (d.t_s + 1e-9 >= next_track_s) {
-        add_track(d.t_s, pos.x(), pos.y(), pos.z());
+        TrackPoint q{d.t_s, pos.x(), pos.y(), pos.z()};
+        q.roll_rad = eul[0];
+        q.pitch_rad = eul[1];
+        q.yaw_rad = psi;
+        q.phase = static_cast<int>(d.act.phase);
+        r.track.push_back(q);
         next_track_s = d.t_s + p.track_interval_s;
       }
       if (!go) {
@@ -175,23 +209,47 @@ MissionResult run_mission(const sim::Model& base, const MissionParams& p,
         ended = true;
         break;
       }
+      // Where the glider thinks it is: the water track plus the current it last estimated.
+      const double Tu = d.t_s - rec.t_start_s;
+      const double en = drn + cn * Tu, ee = dre + ce * Tu;
+      segment.push_back({drn, dre, Tu, pos.x(), pos.y()});
+      // Waypoint switching by dead reckoning, every tick (a Slocum's behaviour: the waypoint
+      // counts as reached when the dead-reckoned position is inside its radius); the glider
+      // re-aims underwater at the next one from where it thinks it is.
+      if (wp < n && norm2(p.waypoints[wp].north_m - en, p.waypoints[wp].east_m - ee) <=
+                        p.waypoints[wp].radius_m) {
+        reach(wp, d.t_s, d.battery.used_j, "dead reckoning");
+        pending.push_back({wp});
+        ++wp;
+        last_dist = std::numeric_limits<double>::infinity();
+        no_progress = 0;
+        if (wp < n) {
+          const Steer s2 =
+              steer(p.waypoints[wp].north_m - en, p.waypoints[wp].east_m - ee, U_nav, cn, ce);
+          m.control.heading.heading_rad = s2.heading_rad;
+          rec.reaim_heading_rad.push_back(s2.heading_rad);
+          dist0 = norm2(p.waypoints[wp].north_m - en, p.waypoints[wp].east_m - ee);
+          yos0 = static_cast<long>(d.cycles.size());
+        }
+      }
       const auto yos = static_cast<long>(d.cycles.size());
       if (yos > rec.yos) {
         rec.yos = yos;
-        if (progress) progress(d.t_s, rec.number, static_cast<int>(wp));
-        // Where the glider thinks it is: the water track plus the current it last estimated.
-        const double Tu = d.t_s - rec.t_start_s;
-        const double en = drn + cn * Tu, ee = dre + ce * Tu;
-        const double dist = norm2(w.north_m - en, w.east_m - ee);
-        const double advance = (dist0 - dist) / static_cast<double>(yos);
-        if (dist <= w.radius_m)
-          rec.surfaced_for = "waypoint (dead reckoning inside its radius)";
-        else if (advance > 0 && dist < 0.5 * advance)
-          rec.surfaced_for = "waypoint (dead reckoning would pass it on the next yo)";
-        else if (p.surface_every_yos > 0 && yos >= p.surface_every_yos)
-          rec.surfaced_for = fmt::format("every {} yos", p.surface_every_yos);
-        else if (p.surface_every_s > 0 && Tu >= p.surface_every_s)
-          rec.surfaced_for = fmt::format("every {:g} h", p.surface_every_s / 3600.0);
+        if (progress) progress(d.t_s, rec.number, static_cast<int>(std::min(wp, n - 1)));
+        if (wp >= n) {
+          rec.surfaced_for = "last waypoint (dead reckoning inside its radius)";
+        } else {
+          const Waypoint& w = p.waypoints[wp];
+          const double dist = norm2(w.north_m - en, w.east_m - ee);
+          const double advance =
+              yos > yos0 ? (dist0 - dist) / static_cast<double>(yos - yos0) : 0.0;
+          if (wp + 1 == n && advance > 0 && dist < 0.5 * advance)
+            rec.surfaced_for = "last waypoint (dead reckoning would pass it on the next yo)";
+          else if (p.surface_every_yos > 0 && yos >= p.surface_every_yos)
+            rec.surfaced_for = fmt::format("every {} yos", p.surface_every_yos);
+          else if (p.surface_every_s > 0 && Tu >= p.surface_every_s)
+            rec.surfaced_for = fmt::format("every {:g} h", p.surface_every_s / 3600.0);
+        }
         if (!rec.surfaced_for.empty()) break;
       }
     }
@@ -213,34 +271,71 @@ MissionResult run_mission(const sim::Model& base, const MissionParams& p,
     rec.dr_east_m = dre + ce * Tu;
     rec.energy_j = d.battery.used_j - used;
     used = d.battery.used_j;
-    add_track(d.t_s, pos.x(), pos.y(), 0);
-    WaypointResult& wr = r.waypoints[wp];
-    wr.heading_sum_rad_sin += Tu * std::sin(rec.heading_rad);
-    wr.heading_sum_rad_cos += Tu * std::cos(rec.heading_rad);
-    wr.dac_est_north_sum += Tu * rec.dac_est_north_m_s;
-    wr.dac_est_east_sum += Tu * rec.dac_est_east_m_s;
-    wr.dac_true_north_sum += Tu * rec.dac_true_north_m_s;
-    wr.dac_true_east_sum += Tu * rec.dac_true_east_m_s;
-    wr.time_on_leg_s += Tu;
-    ++wr.dives;
+    const double last_heading = m.control.heading.heading_rad;
+    // The underwater time, the heading and the currents count for the waypoint steered to at
+    // the segment's start (a switch underwater does not split the segment).
+    WaypointResult& wr0 = r.waypoints[static_cast<std::size_t>(rec.waypoint)];
+    wr0.heading_sum_rad_sin += Tu * std::sin(rec.heading_rad);
+    wr0.heading_sum_rad_cos += Tu * std::cos(rec.heading_rad);
+    wr0.dac_est_north_sum += Tu * rec.dac_est_north_m_s;
+    wr0.dac_est_east_sum += Tu * rec.dac_est_east_m_s;
+    wr0.dac_true_north_sum += Tu * rec.dac_true_north_m_s;
+    wr0.dac_true_east_sum += Tu * rec.dac_true_east_m_s;
+    wr0.time_on_leg_s += Tu;
+    ++wr0.dives;
     t = d.t_s;
     pn = pos.x();
     pe = pos.y();
     if (ended) {
+      for (const PendingDr& q : pending) {  // no fix follows: only the truth is known
+        WaypointResult& wr = r.waypoints[q.wp];
+        double best_true = std::numeric_limits<double>::infinity();
+        for (const TrackSample& k : segment)
+          best_true = std::min(best_true, norm2(p.waypoints[q.wp].north_m - k.true_n,
+                                                p.waypoints[q.wp].east_m - k.true_e));
+        wr.true_miss_m = best_true;
+      }
+      TrackPoint q{d.t_s, pos.x(), pos.y(), pos.z()};
+      q.yaw_rad = last_heading;
+      q.phase = static_cast<int>(d.act.phase);
+      r.track.push_back(q);
       rec.surfaced_for = stop;
       r.dives.push_back(rec);
       r.end_reason = stop;
       break;
     }
+    add_surface(t, pn, pe, last_heading, true);  // the surfacing's fix
 
-    // At the surface: the fix inside the radius is the arrival.
-    const double dist = norm2(w.north_m - pn, w.east_m - pe);
-    if (dist <= w.radius_m) {
-      wr.reached = true;
-      wr.t_s = t;
-      ++wp;
-      last_dist = std::numeric_limits<double>::infinity();
-      no_progress = 0;
+    // At the surface: the fix confirms the arrivals made by dead reckoning on this segment
+    // (the segment's track re-reckoned with the current this fix gives, as a pilot re-plots
+    // the dive: p(t) = p_dr,water(t) + c_est t; confirmed when its closest approach is inside
+    // the radius), and a fix inside the active waypoint's radius is an arrival itself.
+    for (const PendingDr& q : pending) {
+      const Waypoint& w = p.waypoints[q.wp];
+      WaypointResult& wr = r.waypoints[q.wp];
+      double best = std::numeric_limits<double>::infinity(), best_true = best;
+      for (const TrackSample& k : segment) {
+        best = std::min(best, norm2(w.north_m - (k.drn + rec.dac_est_north_m_s * k.Tu),
+                                    w.east_m - (k.dre + rec.dac_est_east_m_s * k.Tu)));
+        best_true = std::min(best_true, norm2(w.north_m - k.true_n, w.east_m - k.true_e));
+      }
+      wr.confirm_error_m = best;
+      wr.true_miss_m = best_true;
+      wr.confirmed_by_fix = best <= w.radius_m;
+    }
+    if (wp < n) {
+      const Waypoint& w = p.waypoints[wp];
+      const double dist = norm2(w.north_m - pn, w.east_m - pe);
+      if (dist <= w.radius_m) {
+        reach(wp, t, used, "GPS fix");
+        WaypointResult& wr = r.waypoints[wp];
+        wr.true_miss_m = dist;
+        wr.confirm_error_m = dist;
+        wr.confirmed_by_fix = true;
+        ++wp;
+        last_dist = std::numeric_limits<double>::infinity();
+        no_progress = 0;
+      }
     }
     cn = rec.dac_est_north_m_s;
     ce = rec.dac_est_east_m_s;
@@ -261,11 +356,14 @@ MissionResult run_mission(const sim::Model& base, const MissionParams& p,
     t += rec.surface_s;
     used += e_surf;
     rec.energy_j += e_surf;
-    if (wr.reached) {
-      wr.energy_j = used;
-      wr.battery_left_j = bat.usable_j() - used;
-    }
-    add_track(t, pn, pe, 0);
+    // The energy at an arrival by fix includes its surfacing (as before the dead reckoning).
+    for (std::size_t i = 0; i < n; ++i)
+      if (r.waypoints[i].reached && r.waypoints[i].reached_by == "GPS fix" &&
+          r.waypoints[i].t_s == rec.t_end_s) {
+        r.waypoints[i].energy_j = used;
+        r.waypoints[i].battery_left_j = bat.usable_j() - used;
+      }
+    add_surface(t, pn, pe, last_heading, true);  // the fix before diving again
     r.dives.push_back(rec);
     if (bat.usable_j() - used < r.reserve_j) {
       r.end_reason = fmt::format(
@@ -273,7 +371,8 @@ MissionResult run_mission(const sim::Model& base, const MissionParams& p,
           100 * p.battery_reserve_fraction);
       break;
     }
-    if (!wr.reached && p.abort_no_progress_surfacings > 0) {
+    if (wp < n && p.abort_no_progress_surfacings > 0) {
+      const Waypoint& w = p.waypoints[wp];
       const double d_now = norm2(w.north_m - pn, w.east_m - pe);
       no_progress = d_now >= last_dist - 1.0 ? no_progress + 1 : 0;
       last_dist = std::min(last_dist, d_now);

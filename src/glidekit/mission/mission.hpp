@@ -1,12 +1,15 @@
 // Missions as gliders fly them: a sequence of segments over the 6-DOF run (sim/simulator.hpp).
 //
 //   underwater   sim::init / sim::tick / sim::finish fly the yo-yo from rest at the shallow
-//                inflection depth, on the heading the navigator chose at the last surfacing,
-//                until a surfacing rule fires at the end of a yo (dive + climb): every
-//                `surface_every_yos` yos, every `surface_every_s`, or when the dead-reckoned
-//                position is within the active waypoint's radius or would pass it on the next
-//                yo. The yo-yo's climb ends at the shallow inflection (mission.yoyo.climb_depth_m):
-//                the last metres to the surface are not flown.
+//                inflection depth, on the heading the navigator chose at the last surfacing.
+//                When the dead-reckoned position comes within the active waypoint's radius
+//                (checked every tick) the waypoint is reached by dead reckoning and the glider
+//                re-aims underwater at the next one (a Slocum's waypoint switching); the next
+//                fix confirms it or not. A surfacing rule fires at the end of a yo (dive +
+//                climb): the last waypoint reached by dead reckoning or about to be passed on
+//                the next yo, every `surface_every_yos` yos, every `surface_every_s`. The yo-yo's
+//                climb ends at the shallow inflection (mission.yoyo.climb_depth_m): the last metres
+//                to the surface are not flown.
 //   at the surface  a GPS fix (the true position), the depth-averaged current estimated from it
 //                (navigation.hpp), a satellite call; the glider drifts with the surface current
 //                for gps_fix_s + iridium_call_s (kinematic: x += v_c(x, 0, t) dt, midpoint
@@ -74,13 +77,21 @@ struct DiveRecord {
   double drift_north_m = 0, drift_east_m = 0;  // at the surface
   double water_speed_est_m_s = 0;              // dead-reckoned speed through water
   std::string surfaced_for;                    // the rule that fired
+  std::vector<double> reaim_heading_rad;       // headings steered after underwater switches
 };
 
 struct WaypointResult {
   bool reached = false;
-  double t_s = 0;         // arrival (the surfacing whose fix is inside the radius)
-  double distance_m = 0;  // from the previous waypoint (or the start), straight line
-  double energy_j = 0;    // used since the mission's start
+  std::string reached_by;  // "dead reckoning" (underwater, inside the radius) or "GPS fix"
+  double t_s = 0;          // arrival: the tick the dead reckoning entered the radius, or the fix
+  // The next fix's word on it: the segment's track re-reckoned with the current that fix
+  // gives, its closest approach inside the radius: confirmed (for an arrival by fix, the fix
+  // itself); unset when no fix followed.
+  std::optional<bool> confirmed_by_fix;
+  double confirm_error_m = 0;  // that closest approach's distance from the waypoint
+  double true_miss_m = 0;      // the true track's closest approach on that segment (the truth)
+  double distance_m = 0;       // from the previous waypoint (or the start), straight line
+  double energy_j = 0;         // used since the mission's start
   double battery_left_j = 0;
   double heading_sum_rad_sin = 0, heading_sum_rad_cos = 0;  // for the mean heading
   double dac_est_north_sum = 0, dac_est_east_sum = 0, dac_true_north_sum = 0, dac_true_east_sum = 0;
@@ -90,6 +101,9 @@ struct WaypointResult {
 
 struct TrackPoint {
   double t_s, north_m, east_m, depth_m;
+  double roll_rad = 0, pitch_rad = 0, yaw_rad = 0;
+  int phase = 2;         // actuators::Phase: 0 dive, 1 climb, 2 surface
+  bool gps_fix = false;  // a GPS fix here (launch, each surfacing and before each dive)
 };
 
 struct MissionResult {
