@@ -46,9 +46,10 @@ std::vector<double> values(const fs::path& nc, const std::string& var) {
   std::string body = text.substr(at, end - at);
   for (char& c : body)
     if (c == ',' || c == '\n') c = ' ';
+  // ncdump prints a value equal to the variable's _FillValue as "_": NaN here.
   std::istringstream in(body);
-  double x = 0;
-  while (in >> x) v.push_back(x);
+  std::string x;
+  while (in >> x) v.push_back(x == "_" ? std::nan("") : std::stod(x));
   return v;
 }
 
@@ -195,7 +196,7 @@ TEST(CliOg1, PlanWritesTheWholeMissionWithItsDepthAveragedCurrents) {
   // fix there; its time the middle of the underwater segment.
   std::vector<std::size_t> rows;
   for (std::size_t i = 0; i < u.size(); ++i)
-    if (u[i] != -999.0) rows.push_back(i);
+    if (!std::isnan(u[i])) rows.push_back(i);
   ASSERT_EQ(rows.size(), dives.size());
   for (std::size_t k = 0; k < rows.size(); ++k) {
     const std::size_t i = rows[k];
@@ -214,7 +215,7 @@ TEST(CliOg1, PlanWritesTheWholeMissionWithItsDepthAveragedCurrents) {
   EXPECT_NEAR(v[rows.back()], -0.2, 0.03);
   // GPS fixes: the launch, and at each surfacing and before the next dive.
   std::size_t fixes = 0;
-  for (double x : tgps) fixes += x != -1.0 ? 1 : 0;
+  for (double x : tgps) fixes += std::isnan(x) ? 0 : 1;
   EXPECT_EQ(fixes, 1 + 2 * dives.size());
   // Underwater rows descend and ascend (OG1 phases 2 and 1).
   EXPECT_NE(std::find(phase.begin(), phase.end(), 2.0), phase.end());
