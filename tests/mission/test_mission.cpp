@@ -156,6 +156,15 @@ TEST(Mission, DogLegSwitchesUnderwaterAndReAims) {
   const double h = at->reaim_heading_rad[0] * 180 / kPi;
   EXPECT_GT(h, 95.0);
   EXPECT_LT(h, 135.0);
+  // And it turned there, underwater: five minutes after the switch and until that dive's
+  // surfacing, the track's heading is the re-aimed one (the heading controller holds it).
+  int after = 0;
+  for (const auto& q : r.track) {
+    if (q.t_s < ne.t_s + 300 || q.t_s >= at->t_end_s) continue;
+    ++after;
+    EXPECT_NEAR(std::remainder(q.yaw_rad * 180 / kPi - h, 360.0), 0.0, 10.0) << q.t_s;
+  }
+  EXPECT_GT(after, 5);
   // The glider was where it thought: the true track passed the waypoint at about the radius
   // (the switch happens on the circle; dead reckoning errs by tens of metres), and the track
   // re-reckoned with the next fix's current agrees with the truth within 60 m.
