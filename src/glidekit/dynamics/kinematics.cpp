@@ -28,13 +28,17 @@ Vector3 euler_from_quaternion(const Quaternion& q) noexcept {
   return {std::atan2(R(2, 1), R(2, 2)), std::asin(s), std::atan2(R(1, 0), R(0, 0))};
 }
 
-void kinematics(const Model& /*m*/, Data& d, const StateVector& x) noexcept {
+void kinematics(const Model& m, Data& d, const StateVector& x) noexcept {
   const double qw = x[kQuat], qx = x[kQuat + 1], qy = x[kQuat + 2], qz = x[kQuat + 3];
   // R(q), body -> NED, for a unit quaternion (Fossen 2021, eq. 2.72).
   d.R = Quaternion(qw, qx, qy, qz).toRotationMatrix();
   d.nu = x.segment<6>(kNu);
-  // Current in body frame, irrotational: nu_c = [R^T v_c^n; 0] (eq. 10.3).
-  d.nu_c.head<3>() = d.R.transpose() * d.v_c_n;
+  // Current in body frame, irrotational: nu_c = [R^T v_c^n; 0] (eq. 10.3); zero in still water
+  // (no current field: environment() set v_c^n = 0, and R^T 0 = 0).
+  if (m.current != nullptr)
+    d.nu_c.head<3>() = d.R.transpose() * d.v_c_n;
+  else
+    d.nu_c.head<3>().setZero();
   d.nu_c.tail<3>().setZero();
   d.nu_r = d.nu - d.nu_c;  // eq. 10.3
   // p_dot = R(q) v (eq. 2.83, translational block of J_q(eta)).

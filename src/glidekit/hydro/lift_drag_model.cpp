@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "glidekit/core/fast_math.hpp"
+
 namespace glidekit::hydro {
 
 LiftDragModel::LiftDragModel(const LiftDragParams& p) : p_(p) {}
@@ -39,8 +41,10 @@ Vector6 LiftDragModel::forces(const Vector6& nu_r, double rho_kg_m3, double /*nu
   // cos beta = h/V, sin beta = v/V.
   const double h = std::sqrt(v(0) * v(0) + v(2) * v(2));  // |(u, w)| (no hypot: no overflow
                                                           // at a glider's speeds)
-  const double alpha = std::atan2(v(2), v(0));
-  const double beta = std::atan2(v(1), h);
+  // atan2 by its series near the axis (core/fast_math.hpp: within two ulps of std::atan2 for
+  // angles up to 14 deg, std::atan2 beyond).
+  const double alpha = atan2_near_axis(v(2), v(0));
+  const double beta = atan2_near_axis(v(1), h);
   const double ca = h > 0 ? v(0) / h : 1.0, sa = h > 0 ? v(2) / h : 0.0;
   const double cb = h / V, sb = v(1) / V;
   // Separated-flow weight (header): the larger of the angle-of-attack and sideslip weights.

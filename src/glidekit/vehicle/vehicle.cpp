@@ -16,6 +16,7 @@
 #include <cmath>
 
 #include "glidekit/core/error.hpp"
+#include "glidekit/core/fast_math.hpp"
 #include "glidekit/vehicle/hull_volume.hpp"
 
 namespace glidekit::vehicle {
@@ -216,8 +217,9 @@ Matrix3 inertia_about_origin(const Vehicle& v, const Vector3& r_mm) noexcept {
 
 double hull_volume_ratio(double compressibility_per_dbar, double thermal_expansion_per_c,
                          double dp_dbar, double dt_c) noexcept {
-  // V / V_ref = exp(-kappa dp + alpha_T dT) [E01].
-  return std::exp(-compressibility_per_dbar * dp_dbar + thermal_expansion_per_c * dt_c);
+  // V / V_ref = exp(-kappa dp + alpha_T dT) [E01]; the exponent is ~1e-3, where exp is its
+  // series to within two ulps (core/fast_math.hpp; the dynamics calls this at every evaluation).
+  return exp_near_zero(-compressibility_per_dbar * dp_dbar + thermal_expansion_per_c * dt_c);
 }
 
 double hull_volume_m3(const Vehicle& v, double pressure_dbar, double temperature_c) noexcept {
