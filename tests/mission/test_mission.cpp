@@ -133,9 +133,10 @@ TEST(Mission, DogLegSwitchesUnderwaterAndReAims) {
   // A dog-leg off the easy axis: north-east 2.8 km, then south-east 2.8 km, with a 0.15 m/s
   // current flowing west (from the glider's left on the first leg, its right on the second).
   // The first waypoint is reached by dead reckoning underwater and the glider re-aims there,
-  // without surfacing; the next fix confirms the arrival.
+  // without surfacing (surface_at_waypoints: false); the next fix confirms the arrival.
   const Flown f = fly("{type: uniform, speed_m_s: 0.15, direction_deg: 270}",
                       "  surface_every_h: 1\n"
+                      "  surface_at_waypoints: false\n"
                       "  waypoints:\n"
                       "    - {name: NE, x_m: 2000, y_m: 2000, radius_m: 300}\n"
                       "    - {name: SE, x_m: 4000, y_m: 0, radius_m: 300}\n");
@@ -180,6 +181,32 @@ TEST(Mission, DogLegSwitchesUnderwaterAndReAims) {
   EXPECT_LT(se.confirm_error_m, p[1].radius_m + 100.0);
   // Two legs of 2.83 km at the speed made good (~0.45 m/s) and the surfacings: under 6 h.
   EXPECT_LT(r.t_end_s, 6 * 3600.0);
+}
+
+TEST(Mission, DogLegSurfacesAtTheIntermediateWaypointByDefault) {
+  // The same dog-leg with the default surface_at_waypoints: the glider re-aims at SE the tick
+  // it reaches NE by dead reckoning, and surfaces for a fix at the end of that yo.
+  const Flown f = fly("{type: uniform, speed_m_s: 0.15, direction_deg: 270}",
+                      "  surface_every_h: 1\n"
+                      "  waypoints:\n"
+                      "    - {name: NE, x_m: 2000, y_m: 2000, radius_m: 300}\n"
+                      "    - {name: SE, x_m: 4000, y_m: 0, radius_m: 300}\n");
+  const auto& r = f.r;
+  ASSERT_TRUE(r.reached_all) << r.end_reason;
+  const auto& ne = r.waypoints[0];
+  ASSERT_EQ(ne.reached_by, "dead reckoning");
+  const mission::DiveRecord* at = nullptr;
+  for (const auto& d : r.dives)
+    if (d.t_start_s < ne.t_s && ne.t_s < d.t_end_s) at = &d;
+  ASSERT_NE(at, nullptr);
+  EXPECT_EQ(at->surfaced_for, "waypoint NE (dead reckoning inside its radius)");
+  ASSERT_EQ(at->reaim_heading_rad.size(), 1U);
+  // Within the yo of the arrival: one 10-200 m yo of east-sea-60kg takes about 12 minutes.
+  EXPECT_LT(at->t_end_s - ne.t_s, 900.0);
+  // That surfacing's fix confirms the arrival, and the next segment steers for SE.
+  ASSERT_TRUE(ne.confirmed_by_fix.has_value());
+  EXPECT_TRUE(*ne.confirmed_by_fix);
+  EXPECT_TRUE(r.waypoints[1].reached);
 }
 
 TEST(Mission, CurrentStrongerThanTheGliderEndsWithAVerdict) {

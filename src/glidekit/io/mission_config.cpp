@@ -40,6 +40,7 @@ mission::MissionParams read_mission_params(cfg::Reader& r, const ocean::LocalFra
   }
   p.surface_every_yos = r.integer_or("surface_every_yos", 0, 0, 100000);
   p.surface_every_s = r.number_or("surface_every_h", 3.0, cfg::range(0, 24 * 365)) * 3600.0;
+  p.surface_at_waypoints = r.boolean_or("surface_at_waypoints", true);
   p.gps_fix_s = r.number_or("gps_fix_s", 60.0, cfg::range(0, 3600));
   p.iridium_call_s = r.number_or("iridium_call_s", 600.0, cfg::range(0, 86400));
   p.iridium_power_w = r.number_or("iridium_power_w", 5.5498, cfg::range(0, 100));

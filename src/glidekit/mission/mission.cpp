@@ -155,7 +155,8 @@ MissionResult run_mission(const sim::Model& base, const MissionParams& p,
     long yos0 = 0;
     std::vector<PendingDr> pending;
     std::vector<TrackSample> segment;
-    std::string stop;  // an abort or the end of the flight
+    std::string stop;         // an abort or the end of the flight
+    std::string surface_for;  // a waypoint reached in this yo asks to surface at its end
     bool ended = false;
     double t_prev = d.t_s;
     while (true) {
@@ -220,6 +221,9 @@ MissionResult run_mission(const sim::Model& base, const MissionParams& p,
                         p.waypoints[wp].radius_m) {
         reach(wp, d.t_s, d.battery.used_j, "dead reckoning");
         pending.push_back({wp});
+        if (p.surface_at_waypoints && wp + 1 < n)
+          surface_for =
+              fmt::format("waypoint {} (dead reckoning inside its radius)", p.waypoints[wp].name);
         ++wp;
         last_dist = std::numeric_limits<double>::infinity();
         no_progress = 0;
@@ -238,13 +242,17 @@ MissionResult run_mission(const sim::Model& base, const MissionParams& p,
         if (progress) progress(d.t_s, rec.number, static_cast<int>(std::min(wp, n - 1)));
         if (wp >= n) {
           rec.surfaced_for = "last waypoint (dead reckoning inside its radius)";
+        } else if (!surface_for.empty()) {
+          rec.surfaced_for = surface_for;  // an intermediate waypoint reached in this yo
         } else {
           const Waypoint& w = p.waypoints[wp];
           const double dist = norm2(w.north_m - en, w.east_m - ee);
           const double advance =
               yos > yos0 ? (dist0 - dist) / static_cast<double>(yos - yos0) : 0.0;
-          if (wp + 1 == n && advance > 0 && dist < 0.5 * advance)
-            rec.surfaced_for = "last waypoint (dead reckoning would pass it on the next yo)";
+          if ((wp + 1 == n || p.surface_at_waypoints) && advance > 0 && dist < 0.5 * advance)
+            rec.surfaced_for =
+                fmt::format("{} (dead reckoning would pass it on the next yo)",
+                            wp + 1 == n ? std::string("last waypoint") : "waypoint " + w.name);
           else if (p.surface_every_yos > 0 && yos >= p.surface_every_yos)
             rec.surfaced_for = fmt::format("every {} yos", p.surface_every_yos);
           else if (p.surface_every_s > 0 && Tu >= p.surface_every_s)

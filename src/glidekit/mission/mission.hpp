@@ -6,7 +6,8 @@
 //                (checked every tick) the waypoint is reached by dead reckoning and the glider
 //                re-aims underwater at the next one (a Slocum's waypoint switching); the next
 //                fix confirms it or not. A surfacing rule fires at the end of a yo (dive +
-//                climb): the last waypoint reached by dead reckoning or about to be passed on
+//                climb): a waypoint reached by dead reckoning in the yo (every waypoint with
+//                `surface_at_waypoints`, else the last one) or the last about to be passed on
 //                the next yo, every `surface_every_yos` yos, every `surface_every_s`. The yo-yo's
 //                climb ends at the shallow inflection (mission.yoyo.climb_depth_m): the last metres
 //                to the surface are not flown.
@@ -47,6 +48,7 @@ struct MissionParams {
   std::vector<Waypoint> waypoints;
   long surface_every_yos = 0;             // 0: not by count
   double surface_every_s = 0;             // 0: not by time
+  bool surface_at_waypoints = true;       // surface at the end of the yo a waypoint is reached in
   double gps_fix_s = 60;                  // time to a GPS fix at the surface
   double iridium_call_s = 600;            // satellite call
   double iridium_power_w = 5.5498;        // during the call (glider-facts: Slocum budget)
