@@ -933,8 +933,10 @@ def plot_mission_map(track: Mapping[str, Any], plan: Mapping[str, Any] | None = 
         r = p["radius_m"] / 1000.0
         ax.add_patch(plt.Circle((we, wn), r, fill=False, color="tab:green"))
         ax.plot(we, wn, "*", color="tab:green", ms=12)
+        # Above and to the left of the star: a waypoint at the end of the track sits at the
+        # map's edge, where a label to its right would leave the figure.
         ax.annotate(f"{p['name']} ({'reached' if p['reached'] else 'not reached'})", (we, wn),
-                    textcoords="offset points", xytext=(6, 6))
+                    textcoords="offset points", xytext=(-6, 10), ha="right")
     surf = [f for f in feats if f["properties"].get("kind") == "surfacing"]
     if surf:
         pts = np.asarray([f["geometry"]["coordinates"] for f in surf], dtype=float)
