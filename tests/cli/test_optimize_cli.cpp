@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "cli_runner.hpp"
+#include "support/optimize_run.hpp"
 
 namespace glidekit::testing {
 namespace {
@@ -32,14 +33,7 @@ fs::path opt_cli_write(const std::string& name, const std::string& text) {
   return p;
 }
 
-// A short band (10-60 m) keeps each steady evaluation and the 6-DOF check cheap.
-const std::string kOptBase = R"(vehicle: {builtin: east-sea-60kg}
-ocean: {builtin: east-sea-summer}
-mission:
-  heading_deg: 0
-  yoyo: {climb_depth_m: 10, dive_depth_m: 60, pitch_deg: 35, buoyancy_fraction: 1.0, cycles: 2}
-  thruster: {mode: off}
-)";
+const std::string kOptBase = kOptimizeShortBandRun;
 
 TEST(CliTrim, JsonKeysAndNeutralMassFromTheLaunchDensity) {
   const auto trim_json = [](const std::string& args) {

@@ -13,18 +13,12 @@
 #include "glidekit/ocean/viscosity.hpp"
 #include "glidekit/study/optimize.hpp"
 #include "glidekit/vehicle/hull_volume.hpp"
+#include "support/optimize_run.hpp"
 
 namespace glidekit::study {
 namespace {
 
-[[maybe_unused]] const char* kRun = R"(
-vehicle: {builtin: east-sea-60kg}
-ocean: {builtin: east-sea-summer}
-mission:
-  heading_deg: 0
-  yoyo: {climb_depth_m: 10, dive_depth_m: 60, pitch_deg: 35, buoyancy_fraction: 1.0, cycles: 2}
-  thruster: {mode: off}
-)";
+[[maybe_unused]] const char* kRun = testing::kOptimizeShortBandRun;
 
 OptimizeSpec spec_from(const std::string& yaml) {
   const io::RunTree t = io::load_run_text(yaml, "optimize-test.yaml");
