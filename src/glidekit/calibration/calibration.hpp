@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "glidekit/core/types.hpp"
 #include "glidekit/hydro/lift_drag_model.hpp"
 #include "glidekit/vehicle/vehicle.hpp"
 
@@ -164,7 +165,7 @@ struct DiveResidual {
 /// Slocum record the excess is 2.9-4.4 deg on dives 1-17 and 16.8 deg on dive 18, where about
 /// 0.2 m/s is logged at 0.15 m/s depth rate and 22 deg pitch; docs/calibration.md).
 inline constexpr double kAdcpConsistencyDeg = 15.0;
-inline constexpr double kAdcpConsistencyRad = kAdcpConsistencyDeg * 3.14159265358979323846 / 180.0;
+inline constexpr double kAdcpConsistencyRad = kAdcpConsistencyDeg * kDegToRad;
 /// Residuals (model - measured) of a modelled series on the used samples, in all and per dive.
 struct Scores {
   int samples_used = 0;

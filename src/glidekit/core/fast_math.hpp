@@ -37,7 +37,9 @@ inline double atan2_near_axis(double y, double x) noexcept {
 
 inline double exp_near_zero(double x) noexcept {
   if (!(std::abs(x) <= 0.03125)) return std::exp(x);
-  // 1 + x (1 + x/2 (1 + x/3 (... (1 + x/8)))): the series sum_k x^k / k!, k <= 8.
+  // 1 + x (1 + x/2 (1 + x/3 (... (1 + x/8)))): the series sum_k x^k / k!, k <= 8 (Abramowitz
+  // & Stegun 1964, 4.2.1); for |x| <= 1/32 the first term left out, x^9 / 9! < 1e-19, is under
+  // a thousandth of an ulp of the result (about 1).
   double p = 1.0 + x * (1.0 / 8.0);
   p = 1.0 + x * (1.0 / 7.0) * p;
   p = 1.0 + x * (1.0 / 6.0) * p;

@@ -11,6 +11,7 @@
 #include "glidekit/actuators/moving_mass.hpp"
 #include "glidekit/actuators/thruster.hpp"
 #include "glidekit/core/error.hpp"
+#include "glidekit/core/types.hpp"
 #include "glidekit/hydro/hydro_schema.hpp"
 #include "glidekit/hydro/lift_drag_model.hpp"
 #include "glidekit/io/sim_config.hpp"
@@ -51,7 +52,7 @@ json dive_json(const calibration::DiveResidual& d) {
           {"speed_rms_m_s", null_if_none(d.speed_samples, d.speed_rms_m_s)},
           {"speed_bias_m_s", null_if_none(d.speed_samples, d.speed_bias_m_s)},
           {"adcp_excess_glide_angle_deg",
-           null_if_none(d.speed_samples, d.adcp_excess_glide_rad * 180.0 / 3.14159265358979323846)},
+           null_if_none(d.speed_samples, d.adcp_excess_glide_rad * kRadToDeg)},
           {"adcp_consistent", d.adcp_consistent}};
 }
 
@@ -81,7 +82,7 @@ void replay_report(const cfg::Node& root, const calibration::FlightRecord& recor
   out.replay = calibration::replay(*vc.vehicle, vc.hydro, record, fit.used, ro);
   const calibration::ReplayResult& p = *out.replay;
   const calibration::Scores& s = p.scores;
-  constexpr double deg = 180.0 / 3.14159265358979323846;
+  constexpr double deg = kRadToDeg;
   json dives = json::array();
   for (std::size_t k = 0; k < s.dives.size(); ++k) {
     const auto& d = s.dives[k];
