@@ -27,7 +27,7 @@ target_compile_definitions(glidekit_io PRIVATE
   GLIDEKIT_SOURCE_DATA_DIR="${GLIDEKIT_SOURCE_DATA_DIR}"
   GLIDEKIT_VERSION="${PROJECT_VERSION}")
 
-glidekit_module(study     DEPS glidekit::core glidekit::vehicle glidekit::hydro glidekit::ocean
+glidekit_module(study     DEPS glidekit::core glidekit::dynamics glidekit::vehicle glidekit::hydro glidekit::ocean
                                glidekit::actuators glidekit::analysis glidekit::sim
                                glidekit::calibration glidekit::mission glidekit::io
                                nlohmann_json::nlohmann_json

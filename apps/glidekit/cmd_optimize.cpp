@@ -131,6 +131,14 @@ int run_optimize(const Options& o) {
       }
       if (res.verified.ran && !res.verified.ok)
         std::cout << "  6-DOF verification failed: " << res.verified.reason << '\n';
+      // Designs better by the steady figures that the 6-DOF did not fly (optimize.hpp).
+      for (const auto& q : res.rejected) {
+        std::vector<std::string> xs;
+        for (std::size_t i = 0; i < spec.variables.size(); ++i)
+          xs.push_back(fmt::format("{} = {:.6g}", spec.variables[i].key, q.x[i]));
+        std::cout << fmt::format("  rejected by the 6-DOF: {} ({} {:.6g}): {}\n",
+                                 fmt::join(xs, ", "), spec.objective, q.objective, q.reason);
+      }
     }
     for (const auto& f : res.fronts)
       std::cout << fmt::format("  Pareto front {}: {} of {} feasible samples\n", f.spec.name,

@@ -5,8 +5,9 @@
 # trimmed (glidekit trim: ballast for neutral at the middle of the band, level at mid-travel)
 # and evaluated by steady glides; the optimum is flown by the 6-DOF (docs/optimisation.md).
 # Result (docs/user-guide.md, sec. 5): infeasible. Making good 1 kn needs a stroke (~+/-1.6 l)
-# whose nose-mounted engine the 10 kg moving mass cannot turn at the inflections
-# (moving_mass_trims); the best flyable-by-that-measure design makes good 0.84 kn.
+# that the nose-mounted engine cannot reverse before the surface at the 10 m inflection
+# (engine_reverses, flown in 6-DOF) nor the 10 kg moving mass turn (moving_mass_trims); the best
+# design that meets both (40.1 deg, +/-956 cc) makes good 0.64 kn.
 #   glidekit optimize data/runs/optimize-east-sea.yaml --out out/optimize-east-sea
 #   glidekit plot out/optimize-east-sea
 name: optimize-east-sea

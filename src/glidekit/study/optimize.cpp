@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <random>
 #include <sstream>
 #include <thread>
@@ -19,6 +20,7 @@
 #include "glidekit/ocean/viscosity.hpp"
 #include "glidekit/study/endurance.hpp"
 #include "glidekit/study/evaluate.hpp"
+#include "glidekit/study/inflection.hpp"
 #include "glidekit/vehicle/hull_volume.hpp"
 
 namespace glidekit::study {
@@ -84,7 +86,7 @@ OptimizeSpec read_optimize_section(cfg::Reader& r) {
       s.min_speed_made_good_m_s = *v * kKnot;
     s.max_mass_kg = c->optional_number("max_mass_kg", cfg::range_open_low(0.0, 1e5));
     s.moving_mass_trims = c->boolean_or("moving_mass_trims", true);
-    s.engine_reverses = c->boolean_or("engine_reverses", false);
+    s.engine_reverses = c->boolean_or("engine_reverses", true);
     s.engine_covers_band = c->boolean_or("engine_covers_band", true);
   }
   if (auto t = r.optional_section("trim")) {
@@ -109,6 +111,7 @@ OptimizeSpec read_optimize_section(cfg::Reader& r) {
   if (auto v = r.optional_section("verify")) {
     s.verify = v->boolean_or("enabled", true);
     s.verify_cycles = v->integer_or("cycles", 2, 2, 1000);
+    s.verify_fallbacks = static_cast<int>(v->integer_or("fallbacks", 3, 0, 100));
   }
   if (auto p = r.optional_section("pareto")) {
     s.pareto_samples = static_cast<int>(p->integer_or("samples", 128, 2, 100000));
@@ -306,10 +309,25 @@ Evaluation evaluate_candidate(const io::RunTree& base, const OptimizeSpec& spec,
       worst = std::max({worst, g_deep, g_shallow});
       e.g.emplace_back("moving_mass_trims", worst);
     }
-    if (spec.engine_reverses)
-      // Quasi-steady: |w| ~ sqrt(net buoyancy), falling linearly to zero over E / q_ret, so
-      // the rise is (2/3) |w_c| E / q_ret (the pitch change at the inflection is left out).
-      e.g.emplace_back("engine_reverses", (2.0 / 3.0 * wc * E / q_ret - z1) / std::max(z1, 1e-3));
+    if (spec.engine_reverses) {
+      // The shallow inflections flown by the 6-DOF with the trimmed vehicle (study/
+      // inflection.hpp), as many as the verification's flight dives again after (at least
+      // one): the least depth after the worst, normalised by the inflection depth.
+      sim::Model tm = m;
+      tm.vehicle = std::make_shared<const vehicle::Vehicle>(analysis::trimmed_vehicle(v0, e.trim));
+      tm.finalize();
+      const ShallowInflection si = fly_shallow_inflection(
+          tm, static_cast<int>(std::max<std::int64_t>(1, spec.verify_cycles - 1)));
+      if (si.flown) {
+        e.metrics["shallow_inflection_margin_m"] = si.margin_m;
+        e.metrics["shallow_inflection_rise_m"] = si.rise_m;
+        e.metrics["shallow_inflection_turn_s"] = si.turn_time_s;
+        e.g.emplace_back("engine_reverses", -si.margin_m / std::max(z1, 1.0));
+      } else {
+        e.metrics["shallow_inflection_failed"] = si.reason;
+        e.g.emplace_back("engine_reverses", 1.0);
+      }
+    }
     if (spec.engine_covers_band)
       e.g.emplace_back("engine_covers_band",
                        (e.trim.required_half_range_kg - e.trim.available_half_range_kg) /
@@ -435,6 +453,59 @@ void local_constraints(unsigned m, double* result, unsigned, const double* u, do
   auto* lr = static_cast<LocalRun*>(data);
   const Evaluation& e = lr->at(u);
   for (unsigned i = 0; i < m; ++i) result[i] = e.evaluated && i < e.g.size() ? e.g[i].second : kBig;
+}
+
+/// The 6-DOF flight of a candidate (its variables and its trim) for spec.verify_cycles cycles,
+/// against its steady figures.
+Verification verify_design(const io::RunTree& base, const OptimizeSpec& spec, const Evaluation& e) {
+  Verification ver;
+  ver.ran = true;
+  const std::vector<std::string> sets = candidate_sets(spec, e.x, e.trim);
+  try {
+    const io::RunTree t = with_sets(base, sets);
+    io::SimOverrides ov;
+    ov.cycles = spec.verify_cycles;
+    const SimOutcome out = simulate(t, ov, false);
+    if (out.summary.failed()) {
+      ver.reason = out.end.reason;
+    } else {
+      const Endurance en = endurance(out.run.model, out.summary);
+      CycleFigures f;
+      f.horizontal_speed_m_s = en.horizontal_speed_m_s;
+      f.cycle_duration_s = en.cycle_duration_s;
+      f.energy_per_cycle_j = en.energy_per_cycle_j;
+      f.usable_battery_j = en.usable_battery_j;
+      f.mass_kg = out.run.model.vehicle->mass_kg();
+      if (!(en.cycle_duration_s > 0) || !(en.energy_per_cycle_j > 0)) {
+        ver.reason = "the 6-DOF completed no cycle to average";
+      } else {
+        nlohmann::json m = cycle_metrics(f, spec.current_m_s);
+        for (const char* k : {"dive_speed_m_s", "climb_speed_m_s", "dive_vertical_speed_m_s",
+                              "climb_vertical_speed_m_s"})
+          m.erase(k);
+        m["cycles_averaged"] = en.cycles_averaged;
+        ver.ok = true;
+        for (const char* k :
+             {"horizontal_speed_m_s", "speed_made_good_m_s", "endurance_days", "range_km",
+              "energy_per_km_j", "cycle_duration_s", "energy_per_cycle_j", "mass_kg"}) {
+          const double s = e.metrics[k].get<double>(), v = m[k].get<double>();
+          ver.relative_difference[k] = std::abs(s) > 0 ? (v - s) / s : 0.0;
+        }
+        ver.metrics = m;
+      }
+    }
+  } catch (const std::runtime_error& err) {
+    ver.reason = err.what();
+  }
+  return ver;
+}
+
+/// Within 1 % of the box of each other in every variable: the same design for the fallbacks.
+bool same_design(const OptimizeSpec& s, const std::vector<double>& a,
+                 const std::vector<double>& b) {
+  for (std::size_t k = 0; k < a.size(); ++k)
+    if (std::abs(a[k] - b[k]) > 0.01 * (s.variables[k].max - s.variables[k].min)) return false;
+  return true;
 }
 
 }  // namespace
@@ -563,44 +634,34 @@ OptimizeResult optimize(const io::RunTree& base, const OptimizeSpec& spec,
   }
   if (r.feasible) r.sets = candidate_sets(spec, r.best.x, r.best.trim);
 
-  // Verification by the 6-DOF.
+  // Verification by the 6-DOF. When it fails the optimum (the flight leaves its envelope, for
+  // one), the next best feasible design that differs from every rejected one by more than 1 %
+  // of the box is flown, up to spec.verify_fallbacks of them: the result is the best design
+  // the 6-DOF flies, with the rejected ones and their reasons.
   if (r.feasible && spec.verify) {
-    r.verified.ran = true;
-    try {
-      const io::RunTree t = with_sets(base, r.sets);
-      io::SimOverrides ov;
-      ov.cycles = spec.verify_cycles;
-      const SimOutcome out = simulate(t, ov, false);
-      if (out.summary.failed()) {
-        r.verified.reason = out.end.reason;
-      } else {
-        const Endurance en = endurance(out.run.model, out.summary);
-        CycleFigures f;
-        f.horizontal_speed_m_s = en.horizontal_speed_m_s;
-        f.cycle_duration_s = en.cycle_duration_s;
-        f.energy_per_cycle_j = en.energy_per_cycle_j;
-        f.usable_battery_j = en.usable_battery_j;
-        f.mass_kg = out.run.model.vehicle->mass_kg();
-        if (!(en.cycle_duration_s > 0) || !(en.energy_per_cycle_j > 0)) {
-          r.verified.reason = "the 6-DOF completed no cycle to average";
-        } else {
-          nlohmann::json m = cycle_metrics(f, spec.current_m_s);
-          for (const char* k : {"dive_speed_m_s", "climb_speed_m_s", "dive_vertical_speed_m_s",
-                                "climb_vertical_speed_m_s"})
-            m.erase(k);
-          m["cycles_averaged"] = en.cycles_averaged;
-          r.verified.ok = true;
-          for (const char* k :
-               {"horizontal_speed_m_s", "speed_made_good_m_s", "endurance_days", "range_km",
-                "energy_per_km_j", "cycle_duration_s", "energy_per_cycle_j", "mass_kg"}) {
-            const double s = r.best.metrics[k].get<double>(), v = m[k].get<double>();
-            r.verified.relative_difference[k] = std::abs(s) > 0 ? (v - s) / s : 0.0;
-          }
-          r.verified.metrics = m;
-        }
+    std::vector<const Evaluation*> ranked;
+    for (const auto& e : r.history)
+      if (e.feasible) ranked.push_back(&e);
+    std::stable_sort(ranked.begin(), ranked.end(), [&](const Evaluation* a, const Evaluation* b) {
+      return better(*a, *b, spec.maximize);
+    });
+    int tries = 0;
+    for (const Evaluation* e : ranked) {
+      if (tries > spec.verify_fallbacks) break;
+      if (std::any_of(r.rejected.begin(), r.rejected.end(), [&](const OptimizeResult::Rejected& q) {
+            return same_design(spec, q.x, e->x);
+          }))
+        continue;
+      ++tries;
+      Verification v = verify_design(base, spec, *e);
+      if (v.ok) {
+        r.best = *e;
+        r.sets = candidate_sets(spec, e->x, e->trim);
+        r.verified = std::move(v);
+        break;
       }
-    } catch (const std::runtime_error& e) {
-      r.verified.reason = e.what();
+      r.rejected.push_back({e->x, e->objective, v.reason});
+      r.verified = std::move(v);  // the last failure, when none flies
     }
   }
 
@@ -727,6 +788,13 @@ nlohmann::json to_json(const OptimizeSpec& spec, const OptimizeResult& r) {
     ver["six_dof"] = r.verified.metrics;
     ver["relative_difference"] = r.verified.relative_difference;
   }
+  nlohmann::json rej = nlohmann::json::array();
+  for (const auto& q : r.rejected) {
+    nlohmann::json x = nlohmann::json::object();
+    for (std::size_t i = 0; i < spec.variables.size(); ++i) x[spec.variables[i].key] = q.x[i];
+    rej.push_back({{"variables", x}, {"objective", q.objective}, {"reason", q.reason}});
+  }
+  ver["rejected"] = rej;
   j["verified"] = ver;
   j["evaluations"] = r.history.size();
   j["sets"] = r.sets;

@@ -20,11 +20,11 @@
 //   depth rating     (z2 - rating) / rating        trim       the trim exists (trim.hpp)
 //   moving mass trims  max(x - x_max, x_min - x) / travel over dive and climb (x from a
 //                      steady solve with the travel unbounded)
-//   engine reverses  ((2/3) |w_c| E / q_ret(p1) - z1) / z1: the glider must not rise more than
-//                    the shallow inflection's depth while the valve takes the engine from +E
-//                    back to neutral (quasi-steady, |w| ~ sqrt(net buoyancy)); opt-in: it leaves
-//                    out the pitch-down at the inflection and flags the [Seed]'s own design,
-//                    which the 6-DOF flies without broaching
+//   engine reverses  -z_min / max(z1, 1 m): the 6-DOF flies the trimmed candidate through the
+//                    shallow inflections its verification dives again after (study/
+//                    inflection.hpp) and z_min, the least depth after the worst, must stay
+//                    positive (the engine makes it heavy and the moving mass pitches it over
+//                    before the surface; past a broach z_min < 0, the height it rises to)
 //   engine covers the band  (h_req - h) / h (trim.hpp: max |m_n(z) - m| + margin)
 // Search: a global stage of `samples` points of a Halton sequence in the box, shifted by a
 // seeded rotation (Cranley-Patterson), all evaluated; the `local_starts` best (feasible first,
@@ -86,7 +86,7 @@ struct OptimizeSpec {
   double current_m_s = 0;  // head current of the objective and the speed constraint
   std::optional<double> min_speed_made_good_m_s;
   std::optional<double> max_mass_kg;
-  bool moving_mass_trims = true, engine_reverses = false, engine_covers_band = true;
+  bool moving_mass_trims = true, engine_reverses = true, engine_covers_band = true;
   analysis::TrimPoint trim_point = analysis::TrimPoint::mid_band;
   double trim_depth_m = 0, trim_launch_density_kg_m3 = 1025;
   unsigned seed = 1;
@@ -95,6 +95,7 @@ struct OptimizeSpec {
   int local_evaluations = 60;
   double xtol_rel = 1e-4;
   std::int64_t verify_cycles = 2;
+  int verify_fallbacks = 3;  // designs flown after a failed verification (optimize.cpp)
   bool verify = true;
   std::vector<ParetoSpec> pareto;
   int pareto_samples = 128;
@@ -134,10 +135,17 @@ struct Verification {
 
 struct OptimizeResult {
   bool feasible = false;
-  std::string infeasible_reason;  // which constraints no evaluation met
-  Evaluation best;
+  std::string infeasible_reason;    // which constraints no evaluation met
+  Evaluation best;                  // the verified design (or, when none flies, the steady optimum)
   std::vector<Evaluation> history;  // in evaluation order
   Verification verified;
+  /// Feasible designs, better by the steady figures, that the 6-DOF did not fly, best first.
+  struct Rejected {
+    std::vector<double> x;
+    double objective = 0;
+    std::string reason;
+  };
+  std::vector<Rejected> rejected;
   std::vector<std::string> sets;  // the optimum's --set lines (variables and ballast)
   struct Front {
     ParetoSpec spec;

@@ -1,0 +1,178 @@
+// The shallow inflection flown by the 6-DOF (study/inflection.hpp), the optimisation's
+// engine_reverses constraint: its margin is the least depth of the same flight recorded in
+// full, its sign says whether the run broaches, and the optimum it constrains flies.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "glidekit/io/sim_config.hpp"
+#include "glidekit/sim/simulator.hpp"
+#include "glidekit/study/inflection.hpp"
+#include "glidekit/study/optimize.hpp"
+#include "support/optimize_run.hpp"
+
+namespace glidekit::study {
+namespace {
+
+// Each case reads and trims a run (~0.1 s) and flies a few hundred seconds: skipped under the
+// sanitizers, where CI's time is short.
+#if !defined(__SANITIZE_ADDRESS__)
+
+OptimizeSpec stroke_spec(const std::string& extra = "") {
+  const io::RunTree t = io::load_run_text(std::string(R"(
+optimize:
+  variables:
+    - {key: mission.yoyo.pitch_deg, min: 15, max: 55}
+    - {key: vehicle.buoyancy_engine.range_m3, min: 0.0002, max: 0.0024}
+  objective: {maximize: horizontal_speed_m_s}
+)") + extra,
+                                          "spec.yaml");
+  cfg::Reader r = t.section("optimize");
+  return read_optimize_section(r);
+}
+
+io::RunTree short_band() {
+  return io::load_run_text(testing::kOptimizeShortBandRun, "base.yaml");
+}
+
+/// The trimmed candidate's run, as the verification flies it.
+io::SimRun trimmed_run(const OptimizeSpec& spec, const std::vector<double>& x) {
+  const Evaluation e = evaluate_candidate(short_band(), spec, x);
+  EXPECT_TRUE(e.evaluated) << e.reason;
+  cfg::Node root = short_band().root();
+  for (const auto& s : candidate_sets(spec, x, e.trim)) io::apply_set(root, s);
+  return io::read_sim_run(io::RunTree(std::move(root)));
+}
+
+/// The same flight recorded in full (two cycles): the least depth between the first shallow
+/// inflection and the next deep one, and whether the run broached.
+struct Recorded {
+  double least_depth_m = 1e9, least_depth_time_s = 0;
+  bool broached = false;
+};
+Recorded recorded(const sim::Model& model) {
+  sim::Model m = model;
+  m.control.yoyo.cycles = 2;
+  m.settings.record = true;
+  m.finalize();
+  sim::Data d;
+  sim::run(m, d);
+  Recorded r;
+  r.broached = d.end.code == sim::EndCode::broached;
+  const std::size_t n = d.columns.size();
+  const auto col = [&](const char* name) {
+    return static_cast<std::size_t>(std::find(d.columns.begin(), d.columns.end(), name) -
+                                    d.columns.begin());
+  };
+  const std::size_t cz = col("depth_m"), cc = col("cycles_completed"), cph = col("phase");
+  for (std::size_t i = 0; i + n <= d.rows.size(); i += n)
+    if (d.rows[i + cc] == 1 && d.rows[i + cph] == 0 &&  // diving again after the first cycle
+        d.rows[i + cz] < r.least_depth_m) {
+      r.least_depth_m = d.rows[i + cz];
+      r.least_depth_time_s = d.rows[i];
+    }
+  return r;
+}
+
+// Over the stroke, at a fixed pitch: the margin is the recorded flight's least depth (the
+// same ticks, the same physics), it falls as the stroke grows (a faster climb, and a longer
+// return of the oil at the inflection), and its sign is whether the full run broaches: the
+// seed's +/-600 cc stays metres under; +/-1600 cc comes out of the water still rising, and its
+// margin is the height above the surface it climbs to in the surface water held upward. A
+// wrong sign of the vertical speed, or ending the flight at the broach, fails it.
+TEST(ShallowInflection, MarginIsTheFlightsLeastDepthAndItsSignTheBroach) {
+  const OptimizeSpec spec = stroke_spec();
+  double last_margin = 1e9;
+  int flew = 0, broke = 0;
+  for (double stroke : {0.0006, 0.0009, 0.0012, 0.0016}) {
+    const io::SimRun run = trimmed_run(spec, {30.0, stroke});
+    const ShallowInflection si = fly_shallow_inflection(run.model);
+    ASSERT_TRUE(si.flown) << stroke << ": " << si.reason;
+    const Recorded rec = recorded(run.model);
+    EXPECT_EQ(si.broached, rec.broached) << stroke;
+    EXPECT_EQ(si.margin_m > 0, !rec.broached) << stroke << " margin " << si.margin_m;
+    EXPECT_LT(si.margin_m, last_margin) << stroke;
+    last_margin = si.margin_m;
+    std::printf("stroke %.4f m3: margin %.3f m, rise %.3f m, turn %.0f s%s\n", stroke, si.margin_m,
+                si.rise_m, si.turn_time_s, si.broached ? " (broached)" : "");
+    EXPECT_NEAR(si.inflection_depth_m, 10.0, 0.8);  // one tick of a 0.2-0.7 m/s climb
+    EXPECT_GT(si.rise_speed_at_inflection_m_s, 0.1);
+    EXPECT_NEAR(si.rise_m, si.inflection_depth_m - si.margin_m, 1e-12);
+    EXPECT_GT(si.turn_time_s, 5.0);
+    // Decelerating all the way: less than the inflection's rise speed for the whole turn.
+    EXPECT_LT(si.rise_m, si.rise_speed_at_inflection_m_s * si.turn_time_s) << stroke;
+    if (si.broached) {
+      ++broke;
+      EXPECT_LT(si.margin_m, 0.0);
+    } else {
+      ++flew;
+      EXPECT_DOUBLE_EQ(si.margin_m, rec.least_depth_m) << stroke;
+      // It turned at the tick after the least depth (the first tick sinking again).
+      EXPECT_DOUBLE_EQ(si.inflection_time_s + si.turn_time_s, rec.least_depth_time_s + 1.0);
+    }
+  }
+  EXPECT_GE(flew, 2);
+  EXPECT_GE(broke, 1);
+}
+
+// The constraint's effect on a search over the stroke at 35 deg. Without it the fastest
+// stroke broaches in the 6-DOF (the steady search cannot see it); the verification rejects it
+// and the better-on-paper designs after it, each with its broach, and returns the best design
+// the 6-DOF flies. With it (the default) the optimum stays just under the surface and flies
+// at the first attempt. Ranking the fallbacks the wrong way, or keeping a rejected design as
+// the result, fails it.
+TEST(ShallowInflection, TheConstrainedOptimumFliesAndTheFallbacksFindOneWithout) {
+  const auto spec_for = [&](const std::string& extra) {
+    const io::RunTree t = io::load_run_text(R"(
+optimize:
+  variables: [{key: vehicle.buoyancy_engine.range_m3, min: 0.0004, max: 0.0024}]
+  objective: {maximize: horizontal_speed_m_s}
+  search: {seed: 3, samples: 4, local_starts: 1, local_evaluations: 12}
+)" + extra,
+                                            "spec.yaml");
+    cfg::Reader r = t.section("optimize");
+    return read_optimize_section(r);
+  };
+  const OptimizeSpec free_spec =
+      spec_for("  constraints: {engine_reverses: false}\n  verify: {fallbacks: 6}\n");
+  const OptimizeResult free = optimize(short_band(), free_spec, {2, false});
+  ASSERT_TRUE(free.feasible);
+  ASSERT_TRUE(free.verified.ok) << free.verified.reason;
+  ASSERT_FALSE(free.rejected.empty());
+  // The first rejected design is the steady optimum.
+  double steady_best = 0;
+  for (const auto& e : free.history)
+    if (e.feasible) steady_best = std::max(steady_best, e.objective);
+  EXPECT_EQ(free.rejected.front().objective, steady_best);
+  for (const auto& q : free.rejected) {
+    EXPECT_NE(q.reason.find("broached"), std::string::npos) << q.reason;
+    EXPECT_GT(q.objective, free.best.objective);  // better on paper, but it does not fly
+    EXPECT_GT(q.x[0], free.best.x[0]);
+  }
+  for (std::size_t i = 1; i < free.rejected.size(); ++i)
+    EXPECT_GE(free.rejected[i - 1].objective, free.rejected[i].objective);
+  const nlohmann::json j = to_json(free_spec, free);
+  EXPECT_EQ(j["verified"]["rejected"].size(), free.rejected.size());
+  EXPECT_EQ(j["variables"]["vehicle.buoyancy_engine.range_m3"]["value"].get<double>(),
+            free.best.x[0]);
+
+  const OptimizeResult held = optimize(short_band(), spec_for(""), {2, false});
+  ASSERT_TRUE(held.feasible) << held.infeasible_reason;
+  ASSERT_TRUE(held.verified.ok) << held.verified.reason;
+  EXPECT_TRUE(held.rejected.empty());
+  EXPECT_LT(held.best.x[0], free.rejected.front().x[0]);
+  double g = 1;
+  for (const auto& [n, v] : held.best.g)
+    if (n == "engine_reverses") g = v;
+  EXPECT_LE(g, 0.0);
+  EXPECT_GT(g, -0.3);  // active: the optimum is about the largest stroke that stays under
+}
+
+#endif
+
+}  // namespace
+}  // namespace glidekit::study
