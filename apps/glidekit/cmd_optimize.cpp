@@ -109,8 +109,13 @@ int run_optimize(const Options& o) {
     if (!res.feasible) {
       std::cout << "  infeasible: " << res.infeasible_reason << '\n';
     } else {
-      std::cout << fmt::format("  {} {} = {:.6g}\n", spec.maximize ? "maximum" : "minimum",
-                               spec.objective, res.best.objective);
+      const bool none_flies = res.verified.ran && !res.verified.ok;
+      const bool fell_back = res.verified.ok && !res.rejected.empty();
+      const char* what = fell_back       ? "best design the 6-DOF flies:"
+                         : none_flies    ? "steady optimum (the 6-DOF flies none tried):"
+                         : spec.maximize ? "maximum"
+                                         : "minimum";
+      std::cout << fmt::format("  {} {} = {:.6g}\n", what, spec.objective, res.best.objective);
       for (std::size_t i = 0; i < spec.variables.size(); ++i)
         std::cout << fmt::format("  {:<40} {:.6g}   [{:g}, {:g}]\n", spec.variables[i].key,
                                  res.best.x[i], spec.variables[i].min, spec.variables[i].max);
@@ -129,8 +134,17 @@ int run_optimize(const Options& o) {
                               : std::string("          -");
         std::cout << fmt::format("  {:<22} {:11.4g} {}\n", k, s[k].get<double>(), six);
       }
-      if (res.verified.ran && !res.verified.ok)
-        std::cout << "  6-DOF verification failed: " << res.verified.reason << '\n';
+      if (none_flies)
+        std::cout << fmt::format(
+            "  6-DOF verification failed for all {} designs flown; the "
+            "optimum's flight: {}\n",
+            res.rejected.size(), res.verified.reason);
+      if (res.verified.meets_min_speed_made_good && !*res.verified.meets_min_speed_made_good)
+        std::cout << fmt::format(
+            "  note: the 6-DOF makes good {:.3g} kn, less than the {:.3g} kn required (the "
+            "steady search does not count the inflections' time)\n",
+            res.verified.metrics["speed_made_good_kn"].get<double>(),
+            *spec.min_speed_made_good_m_s / kKnot);
       // Designs better by the steady figures that the 6-DOF did not fly (optimize.hpp).
       for (const auto& q : res.rejected) {
         std::vector<std::string> xs;
@@ -146,7 +160,8 @@ int run_optimize(const Options& o) {
     std::cout << fmt::format("  wrote {}/history.csv, optimum.json{}\n", dir.string(),
                              res.fronts.empty() ? "" : ", pareto-*.csv");
   }
-  return res.feasible ? 0 : 1;
+  // Infeasible, or no design the 6-DOF flies: exit 1.
+  return res.feasible && !(res.verified.ran && !res.verified.ok) ? 0 : 1;
 }
 
 const bool registered = register_command(

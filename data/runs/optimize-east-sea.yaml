@@ -6,8 +6,8 @@
 # and evaluated by steady glides; the optimum is flown by the 6-DOF (docs/optimisation.md).
 # Result (docs/user-guide.md, sec. 5): infeasible. Making good 1 kn needs a stroke (~+/-1.6 l)
 # that the nose-mounted engine cannot reverse before the surface at the 10 m inflection
-# (engine_reverses, flown in 6-DOF) nor the 10 kg moving mass turn (moving_mass_trims); the best
-# design that meets both (40.1 deg, +/-956 cc) makes good 0.64 kn.
+# (engine_reverses, flown in 6-DOF, 1 m of clearance) nor the 10 kg moving mass turn
+# (moving_mass_trims); the best design that meets both (42.6 deg, +/-907 cc) makes good 0.59 kn.
 #   glidekit optimize data/runs/optimize-east-sea.yaml --out out/optimize-east-sea
 #   glidekit plot out/optimize-east-sea
 name: optimize-east-sea

@@ -48,15 +48,15 @@ io::SimRun trimmed_run(const OptimizeSpec& spec, const std::vector<double>& x) {
   return io::read_sim_run(io::RunTree(std::move(root)));
 }
 
-/// The same flight recorded in full (two cycles): the least depth between the first shallow
-/// inflection and the next deep one, and whether the run broached.
+/// The same flight recorded in full (three cycles): per shallow inflection k = 1, 2 the least
+/// depth between it and the next deep one, and whether the run broached.
 struct Recorded {
-  double least_depth_m = 1e9, least_depth_time_s = 0;
+  double least_depth_m[3] = {1e9, 1e9, 1e9}, least_depth_time_s[3] = {0, 0, 0};
   bool broached = false;
 };
 Recorded recorded(const sim::Model& model) {
   sim::Model m = model;
-  m.control.yoyo.cycles = 2;
+  m.control.yoyo.cycles = 3;
   m.settings.record = true;
   m.finalize();
   sim::Data d;
@@ -69,12 +69,14 @@ Recorded recorded(const sim::Model& model) {
                                     d.columns.begin());
   };
   const std::size_t cz = col("depth_m"), cc = col("cycles_completed"), cph = col("phase");
-  for (std::size_t i = 0; i + n <= d.rows.size(); i += n)
-    if (d.rows[i + cc] == 1 && d.rows[i + cph] == 0 &&  // diving again after the first cycle
-        d.rows[i + cz] < r.least_depth_m) {
-      r.least_depth_m = d.rows[i + cz];
-      r.least_depth_time_s = d.rows[i];
+  for (std::size_t i = 0; i + n <= d.rows.size(); i += n) {
+    const auto k = static_cast<std::size_t>(d.rows[i + cc]);
+    if (k >= 1 && k <= 2 && d.rows[i + cph] == 0 &&  // diving again after cycle k
+        d.rows[i + cz] < r.least_depth_m[k]) {
+      r.least_depth_m[k] = d.rows[i + cz];
+      r.least_depth_time_s[k] = d.rows[i];
     }
+  }
   return r;
 }
 
@@ -90,7 +92,7 @@ TEST(ShallowInflection, MarginIsTheFlightsLeastDepthAndItsSignTheBroach) {
   int flew = 0, broke = 0;
   for (double stroke : {0.0006, 0.0009, 0.0012, 0.0016}) {
     const io::SimRun run = trimmed_run(spec, {30.0, stroke});
-    const ShallowInflection si = fly_shallow_inflection(run.model);
+    const ShallowInflection si = fly_shallow_inflection(run.model, 1, 1e5);
     ASSERT_TRUE(si.flown) << stroke << ": " << si.reason;
     const Recorded rec = recorded(run.model);
     EXPECT_EQ(si.broached, rec.broached) << stroke;
@@ -110,13 +112,36 @@ TEST(ShallowInflection, MarginIsTheFlightsLeastDepthAndItsSignTheBroach) {
       EXPECT_LT(si.margin_m, 0.0);
     } else {
       ++flew;
-      EXPECT_DOUBLE_EQ(si.margin_m, rec.least_depth_m) << stroke;
+      EXPECT_DOUBLE_EQ(si.margin_m, rec.least_depth_m[1]) << stroke;
       // It turned at the tick after the least depth (the first tick sinking again).
-      EXPECT_DOUBLE_EQ(si.inflection_time_s + si.turn_time_s, rec.least_depth_time_s + 1.0);
+      EXPECT_DOUBLE_EQ(si.inflection_time_s + si.turn_time_s, rec.least_depth_time_s[1] + 1.0);
     }
   }
   EXPECT_GE(flew, 2);
   EXPECT_GE(broke, 1);
+}
+
+// Two inflections: the worse of the two counts, and a broach at the first does not end the
+// flight (it sinks back from above the surface and flies on to the second). Keeping the
+// better inflection, or stopping at the air phase after the first turn, fails it.
+TEST(ShallowInflection, SeveralInflectionsTheWorstCountsAndABroachFliesOn) {
+  const OptimizeSpec spec = stroke_spec();
+  for (double stroke : {0.0006, 0.0012}) {
+    const io::SimRun run = trimmed_run(spec, {30.0, stroke});
+    const ShallowInflection one = fly_shallow_inflection(run.model, 1, 1e5);
+    const ShallowInflection two = fly_shallow_inflection(run.model, 2, 1e5);
+    ASSERT_TRUE(two.flown) << stroke << ": " << two.reason;
+    EXPECT_EQ(two.inflections, 2);
+    EXPECT_LE(two.margin_m, one.margin_m);
+    const Recorded rec = recorded(run.model);
+    if (!rec.broached) {
+      EXPECT_DOUBLE_EQ(two.margin_m, std::min(rec.least_depth_m[1], rec.least_depth_m[2]));
+      EXPECT_NE(rec.least_depth_m[1], rec.least_depth_m[2]);  // the two differ: a real test
+    } else {
+      EXPECT_LT(two.margin_m, 0.0);
+      EXPECT_TRUE(two.broached);
+    }
+  }
 }
 
 // The constraint's effect on a search over the stroke at 35 deg. Without it the fastest
@@ -131,7 +156,7 @@ TEST(ShallowInflection, TheConstrainedOptimumFliesAndTheFallbacksFindOneWithout)
 optimize:
   variables: [{key: vehicle.buoyancy_engine.range_m3, min: 0.0004, max: 0.0024}]
   objective: {maximize: horizontal_speed_m_s}
-  search: {seed: 3, samples: 4, local_starts: 1, local_evaluations: 12}
+  search: {seed: 3, samples: 4, local_starts: 1, local_evaluations: 8}
 )" + extra,
                                             "spec.yaml");
     cfg::Reader r = t.section("optimize");
@@ -153,12 +178,27 @@ optimize:
     EXPECT_GT(q.objective, free.best.objective);  // better on paper, but it does not fly
     EXPECT_GT(q.x[0], free.best.x[0]);
   }
-  for (std::size_t i = 1; i < free.rejected.size(); ++i)
+  for (std::size_t i = 1; i < free.rejected.size(); ++i) {
     EXPECT_GE(free.rejected[i - 1].objective, free.rejected[i].objective);
+    // No near-copy flown twice: every two rejected designs differ by more than 1 % of the box.
+    for (std::size_t k = 0; k < i; ++k)
+      EXPECT_GT(std::abs(free.rejected[i].x[0] - free.rejected[k].x[0]), 0.01 * 0.0020);
+  }
+  EXPECT_LE(free.rejected.size(), 7u);  // at most 1 + fallbacks flown
   const nlohmann::json j = to_json(free_spec, free);
   EXPECT_EQ(j["verified"]["rejected"].size(), free.rejected.size());
   EXPECT_EQ(j["variables"]["vehicle.buoyancy_engine.range_m3"]["value"].get<double>(),
             free.best.x[0]);
+
+  // No fallbacks: the optimum alone is flown, and its own broach is the reason.
+  const OptimizeResult none = optimize(
+      short_band(), spec_for("  constraints: {engine_reverses: false}\n  verify: {fallbacks: 0}\n"),
+      {2, false});
+  ASSERT_TRUE(none.verified.ran);
+  EXPECT_FALSE(none.verified.ok);
+  ASSERT_EQ(none.rejected.size(), 1u);
+  EXPECT_EQ(none.verified.reason, none.rejected.front().reason);
+  EXPECT_EQ(none.rejected.front().objective, steady_best);
 
   const OptimizeResult held = optimize(short_band(), spec_for(""), {2, false});
   ASSERT_TRUE(held.feasible) << held.infeasible_reason;
@@ -169,7 +209,8 @@ optimize:
   for (const auto& [n, v] : held.best.g)
     if (n == "engine_reverses") g = v;
   EXPECT_LE(g, 0.0);
-  EXPECT_GT(g, -0.3);  // active: the optimum is about the largest stroke that stays under
+  EXPECT_GT(g, -0.3);  // active: the optimum is about the largest stroke that keeps 1 m
+  EXPECT_GE(held.best.metrics["shallow_inflection_margin_m"].get<double>(), 1.0);
 }
 
 #endif

@@ -11,11 +11,11 @@
 namespace glidekit::study {
 
 ShallowInflection fly_shallow_inflection(const sim::Model& model, int inflections,
-                                         double max_turn_s) {
+                                         double max_time_s, double max_turn_s) {
   ShallowInflection worst;
   sim::Model m = model;
   m.settings.record = false;
-  m.settings.duration_s.reset();
+  m.settings.duration_s = m.settings.start_time_s + max_time_s;
   m.control.yoyo.cycles = 0;  // no surfacing after a climb: the next dive follows
   sim::Data d;
   sim::init(m, d);
@@ -25,10 +25,11 @@ ShallowInflection fly_shallow_inflection(const sim::Model& model, int inflection
   double z_min = 0;
   for (;;) {
     if (!sim::tick(m, d)) {
-      // Out of the water after the inflection: note it and fly on in the surface water held
-      // upward (header). Any other end is the flight's own.
-      if (!turning || d.end.code != sim::EndCode::broached) break;
-      now.broached = true;
+      // Out of the water after an inflection (still rising, or sinking back from above the
+      // surface after the turn): note it and fly on in the surface water held upward
+      // (header). Any other end is the flight's own.
+      if ((!turning && done == 0) || d.end.code != sim::EndCode::broached) break;
+      if (turning) now.broached = true;
       d.end = sim::EndCondition{};
     }
     const double z = dynamics::position(d.x).z();
@@ -64,8 +65,12 @@ ShallowInflection fly_shallow_inflection(const sim::Model& model, int inflection
     }
   }
   worst.flown = false;
-  worst.reason = d.end.ended() ? end_text(m, d.end).reason
-                               : std::string("the run ended before its shallow inflection");
+  if (d.end.code == sim::EndCode::duration)
+    worst.reason = fmt::format("{} of {} shallow inflections flown in {:.0f} s", done, inflections,
+                               max_time_s);
+  else
+    worst.reason = d.end.ended() ? end_text(m, d.end).reason
+                                 : std::string("the run ended before its shallow inflection");
   if (worst.reason.empty()) worst.reason = "no shallow inflection";
   return worst;
 }

@@ -47,7 +47,8 @@ struct ShallowInflection {
 /// first `inflections` shallow inflections; the one with the least margin. Never throws for a
 /// flight that fails: `flown` is false with the reason (also when the vertical speed has not
 /// turned down `max_turn_s` after an inflection).
-ShallowInflection fly_shallow_inflection(const sim::Model& m, int inflections = 1,
+/// `max_time_s` bounds the whole flight (a design that never completes its cycles).
+ShallowInflection fly_shallow_inflection(const sim::Model& m, int inflections, double max_time_s,
                                          double max_turn_s = 900.0);
 
 }  // namespace glidekit::study

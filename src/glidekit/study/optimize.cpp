@@ -28,6 +28,9 @@ namespace glidekit::study {
 namespace {
 
 constexpr double kBig = 1e3;  // the constraint value of a candidate that cannot be evaluated
+// engine_reverses of a candidate whose inflection flight fails before its turn: beyond any
+// flown margin (a broach above the surface of ten inflection depths).
+constexpr double kFlightFailed = 10.0;
 
 bool metric_is_minimised(const std::string& m) {
   return m == "energy_per_km_j";
@@ -87,6 +90,7 @@ OptimizeSpec read_optimize_section(cfg::Reader& r) {
     s.max_mass_kg = c->optional_number("max_mass_kg", cfg::range_open_low(0.0, 1e5));
     s.moving_mass_trims = c->boolean_or("moving_mass_trims", true);
     s.engine_reverses = c->boolean_or("engine_reverses", true);
+    s.surface_clearance_m = c->number_or("surface_clearance_m", 1.0, cfg::range(0.0, 100.0));
     s.engine_covers_band = c->boolean_or("engine_covers_band", true);
   }
   if (auto t = r.optional_section("trim")) {
@@ -312,20 +316,25 @@ Evaluation evaluate_candidate(const io::RunTree& base, const OptimizeSpec& spec,
     if (spec.engine_reverses) {
       // The shallow inflections flown by the 6-DOF with the trimmed vehicle (study/
       // inflection.hpp), as many as the verification's flight dives again after (at least
-      // one): the least depth after the worst, normalised by the inflection depth.
+      // one): the least depth after the worst must keep the clearance, normalised by the
+      // inflection depth. The flight is bounded by ten steady cycles per inflection.
       sim::Model tm = m;
       tm.vehicle = std::make_shared<const vehicle::Vehicle>(analysis::trimmed_vehicle(v0, e.trim));
       tm.finalize();
+      const int n_inflections = static_cast<int>(std::max<std::int64_t>(1, spec.verify_cycles - 1));
       const ShallowInflection si = fly_shallow_inflection(
-          tm, static_cast<int>(std::max<std::int64_t>(1, spec.verify_cycles - 1)));
+          tm, n_inflections, 10.0 * f.cycle_duration_s * (n_inflections + 1) + 3600.0);
       if (si.flown) {
         e.metrics["shallow_inflection_margin_m"] = si.margin_m;
         e.metrics["shallow_inflection_rise_m"] = si.rise_m;
         e.metrics["shallow_inflection_turn_s"] = si.turn_time_s;
-        e.g.emplace_back("engine_reverses", -si.margin_m / std::max(z1, 1.0));
+        e.g.emplace_back("engine_reverses",
+                         (spec.surface_clearance_m - si.margin_m) / std::max(z1, 1.0));
       } else {
-        e.metrics["shallow_inflection_failed"] = si.reason;
-        e.g.emplace_back("engine_reverses", 1.0);
+        // The flight did not get through its inflections (it left the envelope before, for
+        // one): worse than any flown margin, and the reason in the history.
+        e.reason = "6-DOF inflection flight: " + si.reason;
+        e.g.emplace_back("engine_reverses", kFlightFailed);
       }
     }
     if (spec.engine_covers_band)
@@ -485,6 +494,9 @@ Verification verify_design(const io::RunTree& base, const OptimizeSpec& spec, co
           m.erase(k);
         m["cycles_averaged"] = en.cycles_averaged;
         ver.ok = true;
+        if (spec.min_speed_made_good_m_s)
+          ver.meets_min_speed_made_good =
+              m["speed_made_good_m_s"].get<double>() >= *spec.min_speed_made_good_m_s;
         for (const char* k :
              {"horizontal_speed_m_s", "speed_made_good_m_s", "endurance_days", "range_km",
               "energy_per_km_j", "cycle_duration_s", "energy_per_cycle_j", "mass_kg"}) {
@@ -661,7 +673,7 @@ OptimizeResult optimize(const io::RunTree& base, const OptimizeSpec& spec,
         break;
       }
       r.rejected.push_back({e->x, e->objective, v.reason});
-      r.verified = std::move(v);  // the last failure, when none flies
+      if (tries == 1) r.verified = std::move(v);  // when none flies: the optimum's own failure
     }
   }
 
@@ -728,10 +740,15 @@ std::string history_csv(const OptimizeSpec& spec, const OptimizeResult& r) {
       for (const auto& [n, g] : e.g) cons.push_back(n);
       break;
     }
-  const std::vector<std::string> mets = {"horizontal_speed_m_s", "speed_made_good_m_s",
-                                         "endurance_days",       "range_km",
-                                         "energy_per_km_j",      "mass_kg",
-                                         "ballast_mass_kg",      "ballast_station_m"};
+  const std::vector<std::string> mets = {"horizontal_speed_m_s",
+                                         "speed_made_good_m_s",
+                                         "endurance_days",
+                                         "range_km",
+                                         "energy_per_km_j",
+                                         "mass_kg",
+                                         "ballast_mass_kg",
+                                         "ballast_station_m",
+                                         "shallow_inflection_margin_m"};
   std::ostringstream o;
   o << "evaluation,stage";
   for (const auto& v : spec.variables) o << ',' << v.key;
@@ -788,6 +805,8 @@ nlohmann::json to_json(const OptimizeSpec& spec, const OptimizeResult& r) {
     ver["six_dof"] = r.verified.metrics;
     ver["relative_difference"] = r.verified.relative_difference;
   }
+  if (r.verified.meets_min_speed_made_good)
+    ver["meets_min_speed_made_good"] = *r.verified.meets_min_speed_made_good;
   nlohmann::json rej = nlohmann::json::array();
   for (const auto& q : r.rejected) {
     nlohmann::json x = nlohmann::json::object();

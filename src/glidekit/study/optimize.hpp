@@ -20,7 +20,9 @@
 //   depth rating     (z2 - rating) / rating        trim       the trim exists (trim.hpp)
 //   moving mass trims  max(x - x_max, x_min - x) / travel over dive and climb (x from a
 //                      steady solve with the travel unbounded)
-//   engine reverses  -z_min / max(z1, 1 m): the 6-DOF flies the trimmed candidate through the
+//   engine reverses  (c - z_min) / max(z1, 1 m), c the surface clearance (1 m: the hull's
+//                    radius and the spread of the inflection over a 1 Hz tick, ~0.5 m at
+//                    0.5 m/s, with room): the 6-DOF flies the trimmed candidate through the
 //                    shallow inflections its verification dives again after (study/
 //                    inflection.hpp) and z_min, the least depth after the worst, must stay
 //                    positive (the engine makes it heavy and the moving mass pitches it over
@@ -87,6 +89,7 @@ struct OptimizeSpec {
   std::optional<double> min_speed_made_good_m_s;
   std::optional<double> max_mass_kg;
   bool moving_mass_trims = true, engine_reverses = true, engine_covers_band = true;
+  double surface_clearance_m = 1.0;  // engine_reverses: the least depth after an inflection
   analysis::TrimPoint trim_point = analysis::TrimPoint::mid_band;
   double trim_depth_m = 0, trim_launch_density_kg_m3 = 1025;
   unsigned seed = 1;
@@ -131,6 +134,9 @@ struct Verification {
   std::string reason;
   nlohmann::json metrics = nlohmann::json::object();              // the 6-DOF's
   nlohmann::json relative_difference = nlohmann::json::object();  // (6-DOF - steady) / steady
+  /// The 6-DOF's speed made good against the min_speed_made_good constraint, when it has one
+  /// (the steady search's speed runs ahead of the 6-DOF's: the inflections take time).
+  std::optional<bool> meets_min_speed_made_good;
 };
 
 struct OptimizeResult {
