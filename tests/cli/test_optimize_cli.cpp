@@ -1,8 +1,8 @@
 // glidekit trim and glidekit optimize through the built binary: trim's --json keys and what they
 // mean (neutral = the rest plus the ballast, a launch density scales the neutral mass), the
 // optimize --json document's keys, bad optimize: sections (exit 2, file:line and key), an
-// infeasible problem naming its constraint (exit 1), and the same output for a seed on 1 and 2
-// threads.
+// infeasible problem naming its constraint (exit 1), an optimum the 6-DOF does not fly (exit 1,
+// or the fallbacks), and the same output for a seed on 1 and 2 threads.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -221,6 +221,42 @@ TEST(CliOptimize, InfeasibleProblemNamesItsConstraintAndExits1) {
   EXPECT_NE(j["infeasible_reason"].get<std::string>().find("min_speed_made_good"),
             std::string::npos);
   EXPECT_FALSE(j["verified"]["ran"].get<bool>());
+}
+
+// A feasible problem whose optimum the 6-DOF does not fly, with no fallbacks: exit 1, the
+// optimum's own broach as the reason; with fallbacks the best design that flies, and each
+// rejected one listed with its reason.
+TEST(CliOptimize, AnOptimumTheSixDofDoesNotFlyExits1OrFallsBack) {
+  const std::string section = R"(optimize:
+  variables: [{key: vehicle.buoyancy_engine.range_m3, min: 0.0004, max: 0.0024}]
+  objective: {maximize: horizontal_speed_m_s}
+  search: {seed: 3, samples: 4, local_starts: 1, local_evaluations: 8}
+  constraints: {engine_reverses: false}
+)";
+  const fs::path none =
+      opt_cli_write("none.yaml", kOptBase + section + "  verify: {fallbacks: 0}\n");
+  const fs::path out = opt_cli_scratch("none-out");
+  const CliResult r =
+      run_glidekit("optimize '" + none.string() + "' --jobs 2 --out '" + out.string() + "'");
+  EXPECT_EQ(r.exit_code, 1) << r.err << r.out;
+  EXPECT_NE(r.out.find("steady optimum (the 6-DOF flies none tried)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("6-DOF verification failed for all 1 designs flown; the optimum's flight: "
+                       "broached the surface"),
+            std::string::npos)
+      << r.out;
+  const fs::path some =
+      opt_cli_write("some.yaml", kOptBase + section + "  verify: {fallbacks: 6}\n");
+  const CliResult f =
+      run_glidekit("optimize '" + some.string() + "' --json --jobs 2 --out '" + out.string() + "'");
+  EXPECT_EQ(f.exit_code, 0) << f.err << f.out;
+  const nlohmann::json j = nlohmann::json::parse(f.out);
+  EXPECT_TRUE(j["verified"]["ok"].get<bool>());
+  ASSERT_GE(j["verified"]["rejected"].size(), 1u);
+  for (const auto& q : j["verified"]["rejected"]) {
+    EXPECT_NE(q["reason"].get<std::string>().find("broached"), std::string::npos) << q;
+    EXPECT_GT(q["variables"]["vehicle.buoyancy_engine.range_m3"].get<double>(),
+              j["variables"]["vehicle.buoyancy_engine.range_m3"]["value"].get<double>());
+  }
 }
 
 TEST(CliOptimize, SameSeedSameOutputForOneAndTwoJobs) {
