@@ -3,6 +3,10 @@
 // mission at the default step. Results: docs/performance.md.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
 #include "glidekit/dynamics/dynamics.hpp"
 #include "glidekit/io/sim_config.hpp"
 #include "glidekit/sim/simulator.hpp"
@@ -152,6 +156,64 @@ void BM_Mission(benchmark::State& st) {
 }
 BENCHMARK(BM_Mission)
     ->ArgsProduct({{0, 1, 2}, {1, 10, 30}})
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
+
+/// Cycles 2-4 of a flight of `m` with RK4 at h = 0.05 s: the reference of issue 16 item 1's
+/// accuracy check (distance, energy per cycle and cycle time within 0.1 %).
+std::vector<sim::CycleRecord> reference_cycles(const sim::Model& base) {
+  sim::Model m = base;
+  m.control.yoyo.cycles = 4;
+  m.settings.duration_s.reset();
+  m.settings.step_s = 0.05;
+  m.settings.step_auto = false;
+  m.settings.integrator = sim::IntegratorKind::rk4;
+  m.finalize();
+  sim::Data d;
+  sim::run(m, d);
+  return d.cycles;
+}
+
+/// One simulated day (unlimited cycles, no recording) per vehicle (range(0)) with RK4 at its
+/// default step (range(1) = 0) or the adaptive Dormand-Prince 5(4) of sim/integrator.hpp
+/// (range(1) = 1: abs_tol 1e-7, rel_tol 1e-6, steps up to 10 s, none across a tick). Counters:
+/// steps per tick, and worst_cycle_diff, the largest relative difference of cycles 2-4's
+/// distance through the water, energy or duration from the RK4 h = 0.05 s reference.
+void BM_DayIntegrator(benchmark::State& st) {
+  sim::Model m = model_for(st);
+  static std::vector<sim::CycleRecord> refs[3];
+  std::vector<sim::CycleRecord>& ref = refs[st.range(0)];
+  if (ref.empty()) ref = reference_cycles(m);
+  m.control.yoyo.cycles = 0;  // unlimited
+  m.settings.duration_s = 86400.0;
+  m.actuators.battery.capacity_j *= 2;
+  if (st.range(1) == 1) {
+    m.settings.integrator = sim::IntegratorKind::dopri5;
+    m.settings.abs_tol = 1e-7;
+    m.settings.rel_tol = 1e-6;
+    m.settings.step_s = 10.0;
+    m.settings.step_auto = false;
+    m.finalize();
+  }
+  for (auto _ : st) {
+    sim::Data d;
+    sim::run(m, d);
+    benchmark::DoNotOptimize(d.x.data());
+    double worst = 0;
+    for (std::size_t k = 1; k < ref.size() && k < d.cycles.size(); ++k) {
+      const sim::CycleRecord &a = d.cycles[k], &b = ref[k];
+      worst =
+          std::max({worst, std::abs(a.distance_through_water_m / b.distance_through_water_m - 1),
+                    std::abs(a.energy_j_total() / b.energy_j_total() - 1),
+                    std::abs(a.duration_s() / b.duration_s() - 1)});
+    }
+    st.counters["sim_days"] = d.t_s / 86400.0;
+    st.counters["steps_per_tick"] = static_cast<double>(d.steps) / static_cast<double>(d.ticks);
+    st.counters["worst_cycle_diff"] = worst;
+  }
+}
+BENCHMARK(BM_DayIntegrator)
+    ->ArgsProduct({{0, 1, 2}, {0, 1}})
     ->Unit(benchmark::kSecond)
     ->Iterations(1);
 
