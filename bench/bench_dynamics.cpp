@@ -1,6 +1,7 @@
 // Benchmarks of the dynamics and the simulator on the default run (east-sea-60kg, prestero,
 // east-sea-summer): one right-hand-side evaluation, one RK4 step, one yo-yo cycle, a 30-day
-// mission at the default step. Results: docs/performance.md.
+// mission at the default step, a simulated day per integrator against RK4 at h = 0.05 s.
+// Results: docs/performance.md.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>

@@ -240,6 +240,11 @@ TEST(CliOptimize, AnOptimumTheSixDofDoesNotFlyExits1OrFallsBack) {
       run_glidekit("optimize '" + none.string() + "' --jobs 2 --out '" + out.string() + "'");
   EXPECT_EQ(r.exit_code, 1) << r.err << r.out;
   EXPECT_NE(r.out.find("steady optimum (the 6-DOF flies none tried)"), std::string::npos) << r.out;
+  // The history carries each candidate's inflection margin (the constraint is off here, so
+  // the column is there and empty).
+  const std::string history = slurp(out / "history.csv");
+  EXPECT_NE(history.substr(0, history.find('\n')).find(",shallow_inflection_margin_m,"),
+            std::string::npos);
   EXPECT_NE(r.out.find("6-DOF verification failed for all 1 designs flown; the optimum's flight: "
                        "broached the surface"),
             std::string::npos)

@@ -142,6 +142,41 @@ TEST(ShallowInflection, SeveralInflectionsTheWorstCountsAndABroachFliesOn) {
       EXPECT_TRUE(two.broached);
     }
   }
+  // The flight's time bound: a first cycle takes minutes, so 100 s flies no inflection.
+  const ShallowInflection cut =
+      fly_shallow_inflection(trimmed_run(spec, {30.0, 0.0006}).model, 1, 100.0);
+  EXPECT_FALSE(cut.flown);
+  EXPECT_EQ(cut.reason, "0 of 1 shallow inflections flown in 100 s");
+}
+
+// Off the easy axis: slocum-g2 (lift-drag, calibrated on a real Slocum record) on the default
+// 10-200 m mission, heading 045 with a 0.2 m/s current across the track. Its margin is still
+// the recorded flight's least depth, and the same as heading north in still water: a uniform
+// current moves the water, not the flight through it (Galilean invariance), and the
+// inflection is the same at every heading (measured: the margins agree to 1e-7 m, the turns to
+// the tick). A current that entered the flow with the wrong sign fails it.
+TEST(ShallowInflection, AnotherGliderAtAnotherHeadingInACrossCurrent) {
+  const auto run_for = [](const std::string& heading, const std::string& current) {
+    return io::read_sim_run(io::load_run_text(
+        "vehicle: {builtin: slocum-g2}\nocean: {builtin: east-sea-summer" + current +
+            "}\nmission: {builtin: default}\n",
+        "g2.yaml", {"vehicle.hull.displaced_volume_m3=0.06830", "mission.heading_deg=" + heading}));
+  };
+  const io::SimRun north = run_for("0", "");
+  const io::SimRun across =
+      run_for("45", ", current: {type: uniform, speed_m_s: 0.2, direction_deg: 135}");
+  const ShallowInflection a = fly_shallow_inflection(north.model, 1, 1e5);
+  const ShallowInflection b = fly_shallow_inflection(across.model, 1, 1e5);
+  ASSERT_TRUE(a.flown) << a.reason;
+  ASSERT_TRUE(b.flown) << b.reason;
+  std::printf("slocum-g2: margin %.6f m north, %.6f m at 045 across 0.2 m/s; rise %.2f m\n",
+              a.margin_m, b.margin_m, a.rise_m);
+  const Recorded rec = recorded(across.model);
+  ASSERT_FALSE(rec.broached);
+  EXPECT_DOUBLE_EQ(b.margin_m, rec.least_depth_m[1]);
+  EXPECT_GT(a.margin_m, 0.0);
+  EXPECT_NEAR(b.margin_m, a.margin_m, 1e-4);
+  EXPECT_NEAR(b.turn_time_s, a.turn_time_s, 1e-9);
 }
 
 // The constraint's effect on a search over the stroke at 35 deg. Without it the fastest
@@ -200,7 +235,10 @@ optimize:
   EXPECT_EQ(none.verified.reason, none.rejected.front().reason);
   EXPECT_EQ(none.rejected.front().objective, steady_best);
 
-  const OptimizeResult held = optimize(short_band(), spec_for(""), {2, false});
+  // The speed asked is met by the steady figures (1.35 kn) but not by the 6-DOF's, whose
+  // inflections take a quarter of this short band's cycle: the verification says so.
+  const OptimizeResult held = optimize(
+      short_band(), spec_for("  constraints: {min_speed_made_good_kn: 1.2}\n"), {2, false});
   ASSERT_TRUE(held.feasible) << held.infeasible_reason;
   ASSERT_TRUE(held.verified.ok) << held.verified.reason;
   EXPECT_TRUE(held.rejected.empty());
@@ -211,6 +249,10 @@ optimize:
   EXPECT_LE(g, 0.0);
   EXPECT_GT(g, -0.3);  // active: the optimum is about the largest stroke that keeps 1 m
   EXPECT_GE(held.best.metrics["shallow_inflection_margin_m"].get<double>(), 1.0);
+  ASSERT_TRUE(held.verified.meets_min_speed_made_good.has_value());
+  EXPECT_FALSE(*held.verified.meets_min_speed_made_good);
+  EXPECT_LT(held.verified.metrics["speed_made_good_kn"].get<double>(), 1.2);
+  EXPECT_GE(held.best.metrics["speed_made_good_kn"].get<double>(), 1.2);
 }
 
 #endif

@@ -50,7 +50,7 @@ ShallowInflection fly_shallow_inflection(const sim::Model& model, int inflection
       now.margin_m = z_min;
       now.rise_m = now.inflection_depth_m - z_min;
       now.turn_time_s = d.t_s - now.inflection_time_s;
-      now.inflections = ++done;
+      ++done;
       if (done == 1 || now.margin_m < worst.margin_m) worst = now;
       worst.inflections = done;
       turning = false;

@@ -15,9 +15,10 @@
 // Past the surface the flight goes on in the surface water held upward (dynamics::WaterTable
 // holds the surface values above z = 0; the envelope's broach is noted and the flight
 // continued), so a design that broaches gets margin = z_min < 0, the height above the surface
-// its climb would carry it to: continuous and monotone across the surface, as a search's
-// constraint must be (an extrapolation from the broach instead jumped by tens of metres
-// between neighbouring strokes).
+// its climb would carry it to: continuous across the surface and falling with the stroke near
+// it, as a search's constraint must be (an extrapolation from the broach instead jumped by tens
+// of metres between neighbouring strokes; metres above the surface the held-up water is no
+// physics and the margin is no longer monotone, docs/optimisation.md).
 // The quasi-steady estimate this replaces ((2/3) w E / q, the engine's return alone) left the
 // pitch-over out: the moving mass goes to the dive's trim while the engine still holds the
 // climb's volume, so a nose-mounted engine keeps the nose up until its oil is back. It
@@ -31,7 +32,7 @@
 namespace glidekit::study {
 
 struct ShallowInflection {
-  bool flown = false;     // a climb reached the shallow inflection and the flight ended there
+  bool flown = false;     // every inflection asked for was flown to its turn
   std::string reason;     // why not, when not flown (the run's own end)
   bool broached = false;  // it came out of the water (z < 0)
   double inflection_time_s = 0;

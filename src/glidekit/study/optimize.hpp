@@ -24,9 +24,9 @@
 //                    radius and the spread of the inflection over a 1 Hz tick, ~0.5 m at
 //                    0.5 m/s, with room): the 6-DOF flies the trimmed candidate through the
 //                    shallow inflections its verification dives again after (study/
-//                    inflection.hpp) and z_min, the least depth after the worst, must stay
-//                    positive (the engine makes it heavy and the moving mass pitches it over
-//                    before the surface; past a broach z_min < 0, the height it rises to)
+//                    inflection.hpp) and z_min, the least depth after the worst, must keep c
+//                    (the engine makes it heavy and the moving mass pitches it over before
+//                    the surface; past a broach z_min < 0, the height it rises to)
 //   engine covers the band  (h_req - h) / h (trim.hpp: max |m_n(z) - m| + margin)
 // Search: a global stage of `samples` points of a Halton sequence in the box, shifted by a
 // seeded rotation (Cranley-Patterson), all evaluated; the `local_starts` best (feasible first,
