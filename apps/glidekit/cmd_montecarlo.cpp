@@ -289,7 +289,7 @@ const bool registered = register_command(
        auto* c = sub.add_option("--cycles", opts->cycles, "Yo-yo cycles per simulated sample")
                      ->check(cycles_range());
        auto* t = sub.add_option("--duration-s", opts->duration_s, "Simulated time per sample, s")
-                     ->check(positive_finite("seconds"));
+                     ->check(duration_range());
        c->excludes(t);
        sub.footer(
            "Each sample sets every input key of the run's montecarlo: section to a value drawn "

@@ -143,7 +143,7 @@ const bool registered = register_command(
            sub.add_option("--cycles", o->cycles, "Number of yo-yo cycles (mission.yoyo.cycles)")
                ->check(cycles_range());
        auto* t = sub.add_option("--duration-s", o->duration_s, "Simulated duration, s")
-                     ->check(positive_finite("seconds"));
+                     ->check(duration_range());
        c->excludes(t);
        return [o] { return simulate(*o); };
      }});

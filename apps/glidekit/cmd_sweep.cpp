@@ -144,7 +144,7 @@ const bool registered = register_command(
        auto* c = sub.add_option("--cycles", opts->cycles, "Yo-yo cycles per simulated case")
                      ->check(cycles_range());
        auto* t = sub.add_option("--duration-s", opts->duration_s, "Simulated time per case, s")
-                     ->check(positive_finite("seconds"));
+                     ->check(duration_range());
        c->excludes(t);
        return [opts, out] {
          opts->out_given = out->count() > 0;

@@ -9,6 +9,8 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "glidekit/core/config_ranges.hpp"
+
 namespace glidekit::cli {
 
 void add_run_options(CLI::App& sub, RunOptions& opts) {
@@ -63,13 +65,17 @@ CLI::Validator cycles_range() {
       "1..1000000000");
 }
 
-CLI::Validator positive_finite(const std::string& what) {
+CLI::Validator duration_range() {
   return CLI::Validator(
-      [what](std::string& s) -> std::string {
+      [](std::string& s) -> std::string {
         char* end = nullptr;
         const double v = std::strtod(s.c_str(), &end);
         if (s.empty() || *end != '\0' || !std::isfinite(v) || v <= 0)
-          return fmt::format("expected a finite number of {} greater than 0, got '{}'", what, s);
+          return fmt::format("expected a finite number of seconds greater than 0, got '{}'", s);
+        if (v > cfg::kMaxDurationS)
+          return fmt::format(
+              "expected at most {:.0f} s (ten years, simulation.duration_s's limit), got '{}'",
+              cfg::kMaxDurationS, s);
         return {};
       },
       "> 0");

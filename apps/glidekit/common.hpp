@@ -35,7 +35,8 @@ std::vector<std::string> vehicle_sets(const std::string& vehicle);
 /// `--cycles`: a whole number of yo-yo cycles from 1 to 1000000000 (mission.yoyo.cycles's range;
 /// its 0, "unlimited", needs a duration and is not a command-line value).
 CLI::Validator cycles_range();
-/// A finite number > 0 (nan and inf refused), e.g. `--duration-s`; `what` names the unit.
-CLI::Validator positive_finite(const std::string& what);
+/// `--duration-s`: a finite number of seconds > 0 (nan and inf refused) and at most
+/// simulation.duration_s's own limit (cfg::kMaxDurationS, ten years).
+CLI::Validator duration_range();
 
 }  // namespace glidekit::cli

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "glidekit/actuators/actuators.hpp"
 #include "glidekit/analysis/steady_glide.hpp"
 #include "glidekit/control/rate.hpp"
@@ -219,7 +221,25 @@ SimRun read_sim_run(const RunTree& run, const SimOverrides& overrides) {
                                     start ? std::optional<double>(start->unix_s) : std::nullopt);
   if (overrides.cycles) m.control.yoyo.cycles = *overrides.cycles;
   read_settings(sr, m.settings, m.control.heading.heading_rad);
-  if (overrides.duration_s) m.settings.duration_s = *overrides.duration_s;
+  {
+    // The time series is recorded at controller ticks (sim/time_series.cpp record_if_due): an
+    // interval that is not a whole number of ticks would be silently rounded up or give
+    // uneven rows.
+    const double period = 1.0 / m.control.rate_hz, ticks = m.settings.output_interval_s / period;
+    if (ticks < 1.0 - 1e-9 || std::abs(ticks - std::round(ticks)) > 1e-9 * ticks)
+      sr.fail("output_interval_s",
+              fmt::format("expected a whole number of controller periods ({:g} s at "
+                          "simulation.controller_rate_hz {:g}): the rows are recorded at the "
+                          "controller's ticks; got {:g} s. Give a multiple of {:g} s, or raise "
+                          "controller_rate_hz for finer rows.",
+                          period, m.control.rate_hz, m.settings.output_interval_s, period));
+  }
+  // --duration-s sets how long the run flies: the mission's yo-yo count no longer ends it
+  // (unless --cycles is given too, which the commands refuse).
+  if (overrides.duration_s) {
+    m.settings.duration_s = *overrides.duration_s;
+    if (!overrides.cycles) m.control.yoyo.cycles = 0;
+  }
 
   cfg::Reader outr = run.section("output");
   out.output = read_output(outr);
@@ -227,7 +247,12 @@ SimRun read_sim_run(const RunTree& run, const SimOverrides& overrides) {
   // Unknown keys first: a misspelt key is the likeliest cause of what the checks below find.
   run.check_unknown();
   if (m.control.yoyo.cycles == 0 && !m.settings.duration_s)
-    sr.fail_here("with mission.yoyo.cycles 0 (unlimited) a duration_s is required.");
+    mr.fail("yoyo",
+            "the yo-yo has no end: mission.yoyo.cycles is 0 (unlimited, its default) and "
+            "simulation.duration_s is not set. Give mission.yoyo.cycles or "
+            "simulation.duration_s (or --cycles / --duration-s). A section given inline "
+            "replaces the default run's whole section; `builtin: default` beside its keys "
+            "merges them over the default mission instead.");
   check_depths(mr, sr, m, vc.depth_rating_m);
 
   m.finalize();
