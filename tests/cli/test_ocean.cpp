@@ -96,7 +96,13 @@ TEST(CliOcean, RunFileAndBadInput) {
   // Mixed to 100 m: the change there is compression only, much smaller than in summer.
   EXPECT_LT(std::abs(row_at(w, 100)["buoyancy_change_g"].get<double>()), 40.0);
   EXPECT_DOUBLE_EQ(row_at(w, 100)["temperature_c"].get<double>(), 12.0);
-  EXPECT_EQ(w["vehicle"]["mass_kg"].get<double>(), 60.0);  // no vehicle in this run
+  // A run file without a vehicle section has the default run's vehicle (README, "A run"):
+  // its mass and hull, as with no run file at all.
+  const nlohmann::json def = json_of("ocean --json");
+  EXPECT_EQ(w["vehicle"]["mass_kg"].get<double>(), def["vehicle"]["mass_kg"].get<double>());
+  EXPECT_EQ(w["vehicle"]["hull_compressibility_per_dbar"].get<double>(),
+            def["vehicle"]["hull_compressibility_per_dbar"].get<double>());
+  EXPECT_GT(w["vehicle"]["hull_compressibility_per_dbar"].get<double>(), 0.0);
 
   std::ofstream(dir / "bad.yaml") << "ocean: {builtin: east-sea-summer, eos: teos11}\n";
   CliResult r = run_glidekit("ocean '" + (dir / "bad.yaml").string() + "' --json");

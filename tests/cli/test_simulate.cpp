@@ -174,5 +174,33 @@ TEST(SimulateCli, BadRunFileExitsTwo) {
   std::filesystem::remove(run);
 }
 
+// The summary says how each phase's heading gains were found, and gives no Nomoto K and T for a
+// design that was not placed on one (docs/actuators-control.md's table): east-sea-60kg's were
+// searched on the lateral model, slocum-like's dive placed on a fitted Nomoto model, and gains
+// given in the file are "given".
+TEST(SimulateCli, TheSummaryNamesEachPhasesHeadingDesign) {
+  const auto heading = [](const std::string& args) {
+    const auto r = testing::run_glidekit("simulate --cycles 1 --json " + args);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return nlohmann::json::parse(r.out)["heading_control"];
+  };
+  const nlohmann::json es = heading("");
+  EXPECT_EQ(es["dive"]["design"], "lateral_model_search");
+  EXPECT_TRUE(es["dive"]["steers"].get<bool>());
+  EXPECT_TRUE(es["dive"]["nomoto_K_per_s"].is_null());
+  EXPECT_TRUE(es["dive"]["nomoto_T_s"].is_null());
+  const nlohmann::json sl = heading("--vehicle slocum-like");
+  EXPECT_EQ(sl["dive"]["design"], "nomoto_pole_placement");
+  EXPECT_GT(sl["dive"]["nomoto_K_per_s"].get<double>(), 0.0);
+  EXPECT_GT(sl["dive"]["nomoto_T_s"].get<double>(), 0.0);
+  const nlohmann::json given = heading(
+      "--set mission.heading_control.kp=0.1 --set mission.heading_control.ki_per_s=0.001 "
+      "--set mission.heading_control.kd_s=1");
+  for (const char* p : {"dive", "climb"}) {
+    EXPECT_EQ(given[p]["design"], "given") << p;
+    EXPECT_DOUBLE_EQ(given[p]["kp"].get<double>(), 0.1) << p;
+  }
+}
+
 }  // namespace
 }  // namespace glidekit

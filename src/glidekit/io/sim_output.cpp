@@ -151,9 +151,21 @@ nlohmann::json summary_json(const sim::Model& m, const sim::Summary& s, const En
   hc["gains_derived"] = h.derive_gains;
   hc["bandwidth_rad_s"] = h.bandwidth_rad_s;
   hc["damping_ratio"] = h.damping_ratio;
-  const auto phase = [](const control::Nomoto& n, const control::HeadingGains& g) {
-    return nlohmann::json{{"nomoto_K_per_s", n.K_per_s},
-                          {"nomoto_T_s", n.T_s},
+  // How each phase's gains were found (sim/yaw_dynamics.cpp design_heading_gains): placed on
+  // a fitted Nomoto model, searched on the whole lateral model (no Nomoto model: K and T are
+  // null, not 0), given in the file, or none (zero gains: the phase does not steer).
+  const bool derived = h.derive_gains;
+  const auto phase = [derived](const control::Nomoto& n, const control::HeadingGains& g) {
+    const bool steers = g.kp != 0 || g.ki_per_s != 0 || g.kd_s != 0;
+    const bool nomoto = n.K_per_s != 0 || n.T_s != 0;
+    const char* design = !steers    ? "none"
+                         : !derived ? "given"
+                         : nomoto   ? "nomoto_pole_placement"
+                                    : "lateral_model_search";
+    return nlohmann::json{{"design", design},
+                          {"steers", steers},
+                          {"nomoto_K_per_s", nomoto ? nlohmann::json(n.K_per_s) : nlohmann::json()},
+                          {"nomoto_T_s", nomoto ? nlohmann::json(n.T_s) : nlohmann::json()},
                           {"kp", g.kp},
                           {"ki_per_s", g.ki_per_s},
                           {"kd_s", g.kd_s}};

@@ -392,7 +392,9 @@ json ocean_doc(const io::RunTree& tree, const OceanRequest& q) {
 
   std::optional<vehicle::Vehicle> veh;
   const cfg::Node* vnode = tree.root().find("vehicle");
-  if (io::section_given(tree, "vehicle") && vnode->is_map() && !vnode->entries().empty()) {
+  // A run file without a vehicle section flies the default run's vehicle (README, "A run"),
+  // so the table uses it too.
+  if (vnode && vnode->is_map() && !vnode->entries().empty()) {
     cfg::Reader vr(*vnode, "vehicle", std::make_shared<cfg::ReadLog>());
     veh = vehicle::read_vehicle(vr);
   }
