@@ -272,5 +272,22 @@ TEST(MissionConfig, BadWaypointsNameTheKey) {
                InputError);
 }
 
+// A waypoint by north_m/east_m is the same point as by x_m (east)/y_m (north); one form per
+// waypoint (swapping north and east in the reader fails the first check).
+TEST(Mission, WaypointFormsNorthEastAndXYAgree) {
+  const auto waypoint = [](const std::string& wp) {
+    const std::string yaml = "mission:\n  builtin: default\n  waypoints: [" + wp + "]\n";
+    return io::read_sim_run(io::load_run_text(yaml, "<test>")).mission.waypoints.at(0);
+  };
+  const mission::Waypoint ne = waypoint("{north_m: 1000, east_m: 3000}");
+  EXPECT_DOUBLE_EQ(ne.north_m, 1000.0);
+  EXPECT_DOUBLE_EQ(ne.east_m, 3000.0);
+  const mission::Waypoint xy = waypoint("{x_m: 3000, y_m: 1000}");
+  EXPECT_DOUBLE_EQ(xy.north_m, ne.north_m);
+  EXPECT_DOUBLE_EQ(xy.east_m, ne.east_m);
+  EXPECT_THROW(waypoint("{north_m: 1000, x_m: 3000}"), InputError);
+  EXPECT_THROW(waypoint("{north_m: 1000, east_m: 0, lat_deg: 37.6, lon_deg: 131}"), InputError);
+}
+
 }  // namespace
 }  // namespace glidekit

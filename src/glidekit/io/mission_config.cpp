@@ -17,19 +17,28 @@ mission::MissionParams read_mission_params(cfg::Reader& r, const ocean::LocalFra
       ++i;
       mission::Waypoint wp;
       wp.name = w.string_or("name", fmt::format("WP{}", i));
+      // Three ways to place a waypoint, exactly one per waypoint: lat_deg/lon_deg, north_m/
+      // east_m (the local NED frame every output uses: x north, y east), or x_m/y_m (a map's
+      // x east, y north; kept for existing files).
       const bool geo = w.has("lat_deg") || w.has("lon_deg");
-      const bool local = w.has("x_m") || w.has("y_m");
-      if (geo == local)
-        w.fail_here("give either lat_deg and lon_deg or x_m (east) and y_m (north)");
+      const bool ne = w.has("north_m") || w.has("east_m");
+      const bool xy = w.has("x_m") || w.has("y_m");
+      if (int(geo) + int(ne) + int(xy) != 1)
+        w.fail_here(
+            "give one of: lat_deg and lon_deg; north_m and east_m (of the ocean's origin); or "
+            "x_m (east) and y_m (north)");
+      // Within a glider's reach of the origin: 20 000 km is half the Earth round.
+      const cfg::Num reach = cfg::range(-2.0e7, 2.0e7);
       if (geo) {
         const double lat = w.number("lat_deg", cfg::range(-90, 90));
         const double lon = w.number("lon_deg", cfg::range(-360, 360));
         const Vector3 ned = frame.to_ned({lat, lon, 0.0});
         wp.north_m = ned.x();
         wp.east_m = ned.y();
+      } else if (ne) {
+        wp.north_m = w.number("north_m", reach);
+        wp.east_m = w.number("east_m", reach);
       } else {
-        // Within a glider's reach of the origin: 20 000 km is half the Earth round.
-        const cfg::Num reach = cfg::range(-2.0e7, 2.0e7);
         wp.east_m = w.number("x_m", reach);
         wp.north_m = w.number("y_m", reach);
       }
