@@ -74,6 +74,13 @@ void print_table(const nlohmann::json& d) {
                              p["alias"].get<std::string>(), p["value"].get<double>(),
                              p["standard_error"].get<double>(), p["initial"].get<double>(),
                              p["unit"].get<std::string>());
+  for (const auto& [k, p] : d["parameters"].items())
+    if (p["at_lower_bound"].get<bool>())
+      std::cout << fmt::format(
+          "note: {} ended on its lower bound ({:.6g} {}): the record asks for less than is "
+          "physical, so its standard error does not describe it; fix it (leave it out of --fit) "
+          "or check the record and the other keys\n",
+          k, p["value"].get<double>(), p["unit"].get<std::string>());
   const auto& m = d["merckelbach"];
   std::cout << fmt::format(
       "\nMerckelbach's names: Cd0 {:.4f}, Cd1 {:.3f} /rad2, a_w + a_h {:.3f} /rad, Vg {:.6f} m3, "

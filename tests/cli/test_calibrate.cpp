@@ -44,6 +44,7 @@ TEST(CliCalibrate, JsonKeysFitCsvAndVehicle) {
     ASSERT_TRUE(d["parameters"].contains(k)) << k;
     EXPECT_GT(d["parameters"][k]["standard_error"].get<double>(), 0.0);
     EXPECT_TRUE(d["parameters"][k]["value"].is_number());
+    EXPECT_FALSE(d["parameters"][k]["at_lower_bound"].get<bool>()) << k;
   }
   EXPECT_NEAR(d["merckelbach"]["Cd0"].get<double>(), 0.155, 0.005);
   EXPECT_GE(d["dives"].size(), 17u);
@@ -75,6 +76,23 @@ TEST(CliCalibrate, JsonKeysFitCsvAndVehicle) {
   EXPECT_GT(row["horizontal_speed_m_s"].get<double>(), 0.2);
   EXPECT_LT(row["horizontal_speed_m_s"].get<double>(), 0.45);
   fs::remove_all(out);
+}
+
+// Started from the laboratory model (slocum-like: a rigid hull, a third of the drag), the
+// record pushes the hull compressibility below 0, its bound: the fit says so, in the table and
+// in the JSON (an at-bound test of the wrong sign, or none, fails it).
+TEST(CliCalibrate, AKeyEndingOnItsBoundIsFlagged) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "a whole steady fit more; the release build's job";
+#endif
+  const testing::CliResult r = run_glidekit("calibrate --record '" + kSlocum +
+                                            "' --pressure-range-dbar 10,35 --vehicle slocum-like");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("note: hull.compressibility_per_dbar ended on its lower bound"),
+            std::string::npos)
+      << r.out;
+  EXPECT_EQ(r.out.find("note: hull.displaced_volume_m3"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("note: hydro.K_D0"), std::string::npos) << r.out;
 }
 
 TEST(CliCalibrate, TableNamesTheFigures) {

@@ -600,6 +600,9 @@ FitResult fit(const FlightRecord& r, const FlightParams& initial, double rho_ref
     fp.initial = key_value(initial, k, rho_ref);
     fp.standard_error =
         std::sqrt(std::max(0.0, var[j])) * specs()[k].scale * key_factor(out.params, k, rho_ref);
+    const double lower = specs()[k].lower;
+    fp.at_lower_bound =
+        std::isfinite(lower) && x[j] - lower <= 1e-9 * std::max(1.0, std::abs(lower));
     if (!std::isfinite(fp.value) || !std::isfinite(fp.standard_error))
       throw RunError(fmt::format("{}: the fit gave a non-finite {}", r.source, fp.key));
     out.parameters.push_back(fp);

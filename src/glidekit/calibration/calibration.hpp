@@ -140,6 +140,10 @@ struct FittedParameter {
   std::string key, alias, unit;
   double value = 0, standard_error = 0;  // vehicle-key units
   double initial = 0;
+  // The fit ended on the key's lower bound (e.g. a hull compressibility of 0): the record
+  // pushes it past what is physical, and its standard error, from the unconstrained
+  // covariance, does not describe it.
+  bool at_lower_bound = false;
 };
 struct DiveResidual {
   int dive = 0;

@@ -243,11 +243,9 @@ CalibrateOutput calibrate(const io::RunTree& tree, const calibration::FlightReco
 
   json params = json::object();
   for (const auto& p : r.parameters)
-    params[p.key] = {{"value", p.value},
-                     {"standard_error", p.standard_error},
-                     {"initial", p.initial},
-                     {"unit", p.unit},
-                     {"alias", p.alias}};
+    params[p.key] = {{"value", p.value},     {"standard_error", p.standard_error},
+                     {"initial", p.initial}, {"unit", p.unit},
+                     {"alias", p.alias},     {"at_lower_bound", p.at_lower_bound}};
   json dives = json::array();
   for (const auto& d : r.dives) dives.push_back(dive_json(d));
   const calibration::FlightParams& fp = r.params;
