@@ -3,18 +3,24 @@
 //   glidekit steady [RUN.yaml | --vehicle NAME|FILE] [--set ...]
 //       (--net-mass-kg M | --net-buoyancy-pct P | --net-volume-cc V)
 //       (--pitch-deg THETA | --glide-angle-deg XI | --optimize horizontal-speed)
-//       [--rudder-deg DELTA] [--roll-deg PHI_MM] [--both] [--density-kg-m3 RHO] [--json]
+//       [--rudder-deg DELTA] [--roll-deg PHI_MM] [--both] [--depth-m D] [--density-kg-m3 RHO]
+//       [--json]
 //   glidekit steady ... --speed-m-s V --glide-angle-deg XI [--both]      (the inverse)
 //
 // Every value option takes a comma-separated list; the rows are every combination. Signs:
 // angles negative diving, positive climbing; net mass positive = heavy (dives).
 // --net-buoyancy-pct is a percentage of the vehicle's mass (the seed paper's "1 % to 9 % of
 // the total weight"), --net-volume-cc the volume of water the net mass weighs (m0 = rho V).
-// --both adds the mirrored row of each (net mass and angles negated). Density: --density-kg-m3,
-// else the run's ocean surface density when a run file with an ocean section is given, else
-// 1025 kg/m^3 (the output says which). --rudder-deg / --roll-deg turn each glide into the
-// steady spiral (sim/steady_turn) at that rudder or battery roll angle, with the glide's engine
-// volume and moving-mass trim held: the rows get turn rate, radius, bank and sideslip.
+// --both adds the mirrored row of each (net mass and angles negated). Water: the run's ocean
+// (the default run's with --vehicle or without a run file) at --depth-m D, else at the
+// surface; its temperature and salinity give the viscosity, its density the density unless
+// --density-kg-m3 is given; at --depth-m the hull is compressed to the pressure there, as in
+// the 6-DOF (the output says which water). --rudder-deg / --roll-deg turn each glide into the
+// steady spiral (sim/steady_turn, in the same water) at that rudder or battery roll angle,
+// with the straight glide's engine volume and moving-mass trim held: --pitch-deg (or
+// --glide-angle-deg) then sets that straight glide, and the spiral pitches as it settles; the
+// rows get turn rate, radius, bank and sideslip. Each row flags an engine volume beyond the
+// engine's +-range.
 #include <fmt/format.h>
 
 #include <iostream>
@@ -49,6 +55,12 @@ void print_table(const json& d) {
                            d["vehicle"].get<std::string>(), d["hydro_model"].get<std::string>(),
                            mass, d["density_kg_m3"].get<double>(),
                            d["density_source"].get<std::string>());
+  std::cout << fmt::format(
+      "viscosity nu = {:.4e} m2/s from {}; hull volume {:.6f} m3 ({}); engine range +-{:.1f} "
+      "cc\n",
+      d["kinematic_viscosity_m2_s"].get<double>(), d["viscosity_source"].get<std::string>(),
+      d["hull_volume_m3"].get<double>(), d["hull_source"].get<std::string>(),
+      d["engine_range_cc"].get<double>());
   if (!d["shallowest_dive_deg"].is_null() && !d["shallowest_climb_deg"].is_null())
     std::cout << fmt::format("shallowest steady glide: dive {:.2f} deg, climb {:.2f} deg\n",
                              d["shallowest_dive_deg"].get<double>(),
@@ -56,6 +68,12 @@ void print_table(const json& d) {
   std::cout << "angles negative diving; vertical speed negative diving; net mass positive sinks; "
                "x_mass: moving-mass position along the body x axis\n\n";
   const bool turning = d.value("turning", false);
+  if (turning)
+    std::cout << "turns: each row is the steady spiral the 6-DOF settles to with the engine volume "
+                 "(dV) and moving-mass position (x_mass) of the straight glide requested "
+                 "(--pitch-deg / --glide-angle-deg set that straight glide's trim, not the "
+                 "spiral's pitch) at rudder dr and battery roll mr; V, a, th, xi are the "
+                 "spiral's, ph its bank, b its sideslip, r its turn rate, R its radius\n\n";
   std::cout << fmt::format("{:>10} {:>7} {:>8} {:>8} {:>8} {:>7} {:>8} {:>8} {:>10} {:>8}",
                            "m0 [kg]", "m0 [%]", "V [m/s]", "Vh [m/s]", "Vz [m/s]", "a [deg]",
                            "th [deg]", "xi [deg]", "x_mass [m]", "dV [cc]");
@@ -102,6 +120,10 @@ void print_table(const json& d) {
           R.is_null() ? std::string("       -") : fmt::format("{:8.2f}", R.get<double>()));
       std::cout << fmt::format(" {:>6}", r["spiral_stable"].get<bool>() ? "yes" : "no");
     }
+    if (!r["within_engine_range"].get<bool>())
+      std::cout << fmt::format("  ! dV beyond the engine's +-{:.1f} cc by {:.1f} cc",
+                               d["engine_range_cc"].get<double>(),
+                               number(r["engine_beyond_range_cc"]));
     std::cout << "\n";
   }
 }
@@ -143,7 +165,9 @@ const bool registered = register_command(
                       "Net mass as the volume of water it weighs, cc (m0 = rho V; positive "
                       "sinks); list")
            ->delimiter(',');
-       sub.add_option("--pitch-deg", o->q.pitch_deg, "Pitch, deg (negative diving); list")
+       sub.add_option("--pitch-deg", o->q.pitch_deg,
+                      "Pitch, deg (negative diving); in a turn, the pitch of the straight "
+                      "glide whose engine volume and moving-mass trim the spiral holds; list")
            ->delimiter(',');
        sub.add_option("--glide-angle-deg", o->q.glide_angle_deg,
                       "Glide path angle, deg (negative diving); list")
@@ -164,8 +188,14 @@ const bool registered = register_command(
            ->delimiter(',');
        sub.add_flag("--both", o->q.both,
                     "Also give the mirrored row (net mass and angles negated)");
+       sub.add_option("--depth-m", o->q.depth_m,
+                      "Glide at this depth of the run's ocean (the default run's with "
+                      "--vehicle): its density, temperature and salinity (viscosity) and the "
+                      "hull compressed there (default: the surface, hull at reference volume)")
+           ->check(CLI::Range(0.0, 11000.0));
        sub.add_option("--density-kg-m3", o->q.density_kg_m3,
-                      "Water density (default: the run's ocean at the surface, else 1025)")
+                      "Water density (default: the run's ocean at the surface or at --depth-m; "
+                      "the viscosity stays that water's)")
            ->check(CLI::Range(900.0, 1100.0));
        return [o] { return run(*o); };
      }});

@@ -172,8 +172,8 @@ TurnSolution solve_turn(const TurnRequest& q) {
   if (!g.feasible) return infeasible("no wings-level steady glide to turn from: " + g.reason);
   const vehicle::Vehicle& v = *q.vehicle;
 
-  // The 6-DOF model in still, uniform water at the request's density, with the hull at its
-  // reference volume (pressure 0, reference temperature), as analysis::SteadyGlide assumes.
+  // The 6-DOF model in still, uniform water at the request's density: the request's water, by
+  // default the hull at its reference volume (pressure 0, reference temperature).
   Spiral s;
   s.model.vehicle = q.vehicle;
   s.model.hydro = q.hydro;
@@ -182,6 +182,7 @@ TurnSolution solve_turn(const TurnRequest& q) {
   w.temperature_c = v.reference_temperature_c;
   w.salinity_psu = 35.0;
   w.pressure_dbar = 0.0;
+  if (q.water) w = *q.water;
   w.density_kg_m3 = q.density_kg_m3;
   s.model.water = dynamics::WaterTable::uniform(w);
   s.model.finalize();

@@ -40,6 +40,7 @@
 #include "glidekit/analysis/steady_glide.hpp"
 #include "glidekit/core/types.hpp"
 #include "glidekit/hydro/hydro_model.hpp"
+#include "glidekit/ocean/profile.hpp"
 #include "glidekit/vehicle/vehicle.hpp"
 
 namespace glidekit::sim {
@@ -48,6 +49,12 @@ struct TurnRequest {
   const vehicle::Vehicle* vehicle = nullptr;
   const hydro::HydroModel* hydro = nullptr;
   double density_kg_m3 = 1025.0;
+  /// The water the spiral is flown in: its temperature and salinity set the viscosity, its
+  /// pressure and temperature the hull volume (vehicle/hull_volume.hpp); the density is always
+  /// density_kg_m3. Default: the vehicle's reference temperature, 35 psu, pressure 0 (the hull
+  /// at its reference volume). Give the water of the wings-level glide (study::steady_doc) so
+  /// that the spiral at rudder 0 is that glide.
+  std::optional<ocean::WaterProperties> water;
   /// The wings-level steady glide (analysis::SteadyGlide) whose engine volume and moving-mass
   /// travel are held; it is also the starting point.
   analysis::GlideSolution glide;

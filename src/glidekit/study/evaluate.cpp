@@ -6,7 +6,9 @@
 #include "glidekit/analysis/steady_glide.hpp"
 #include "glidekit/io/sim_output.hpp"
 #include "glidekit/ocean/viscosity.hpp"
+#include "glidekit/sim/preflight.hpp"
 #include "glidekit/study/end_text.hpp"
+#include "glidekit/vehicle/hull_volume.hpp"
 
 namespace glidekit::study {
 
@@ -48,17 +50,37 @@ CaseResult simulation_case(const io::RunTree& run, const io::SimOverrides& overr
 CaseResult steady_case(const io::RunTree& run) {
   const io::SimRun s = io::read_sim_run(run);
   const sim::Model& m = s.model;
-  const ocean::WaterProperties w0 = m.ocean->water_at(0.0);
-  const double rho = w0.density_kg_m3;
+  const vehicle::Vehicle& v = *m.vehicle;
+  const control::YoyoParams& y = m.control.yoyo;
+  // The water and net mass the 6-DOF's pitch feed-forward (sim/model.cpp) and glidekit optimize
+  // take: the run's water table in the middle of the yo-yo band, the hull compressed there and
+  // the engine at -E (dive) and +E (climb), E the mission's engine volume, with the trim given.
+  const double zm = 0.5 * (y.dive_depth_m + y.climb_depth_m);
+  const ocean::WaterProperties w = m.dyn.water.at(zm);
+  const double rho = w.density_kg_m3;
+  const double V_hull = vehicle::hull_volume_m3(v, w.pressure_dbar, w.temperature_c);
+  const double E = y.engine_volume_m3;
   const analysis::SteadyGlide glide(
-      *m.vehicle, m.hydro, rho, ocean::kinematic_viscosity(w0.salinity_psu, w0.temperature_c, rho));
-  const double m0 = rho * m.control.yoyo.engine_volume_m3;  // heavy by the commanded volume
-  const analysis::GlideSolution dive = glide.from_net_mass_and_pitch(m0, -m.control.yoyo.pitch_rad);
+      v, m.hydro, rho, ocean::kinematic_viscosity(w.salinity_psu, w.temperature_c, rho));
+  const double m0 = v.mass_kg() - rho * (V_hull - E);        // dive: heavy by about rho E
+  const double m0_climb = v.mass_kg() - rho * (V_hull + E);  // climb: light by about rho E
+  // The 6-DOF's pre-flight check (sim/preflight.hpp): heavy over the whole band with -E and
+  // light with +E; a case that fails it is what `glidekit simulate` refuses to fly.
+  const sim::PreflightResult pre = sim::check_buoyancy_budget(
+      v, m.dyn.water, E,
+      std::min(m.settings.initial_depth_m.value_or(y.climb_depth_m), y.climb_depth_m),
+      y.dive_depth_m);
+  const analysis::GlideSolution dive = glide.from_net_mass_and_pitch(m0, -y.pitch_rad);
+  const analysis::GlideSolution climb = glide.from_net_mass_and_pitch(m0_climb, y.pitch_rad);
   const analysis::GlideSolution best = glide.max_horizontal_speed(m0);
   CaseResult r;
-  r.feasible = dive.feasible;
-  if (!dive.feasible) {
-    r.reason = dive.reason;
+  r.feasible = !pre.end.ended() && dive.feasible && climb.feasible;
+  if (pre.end.ended()) {
+    r.reason = end_text(m, pre.end).reason;
+    return r;
+  }
+  if (!dive.feasible || !climb.feasible) {
+    r.reason = !dive.feasible ? "dive: " + dive.reason : "climb: " + climb.reason;
     return r;
   }
   r.metrics = {{"net_mass_kg", m0},
@@ -70,6 +92,11 @@ CaseResult steady_case(const io::RunTree& run) {
                {"angle_of_attack_deg", dive.angle_of_attack_rad * kRadToDeg}};
   if (dive.moving_mass_position_m)
     r.metrics["moving_mass_position_m"] = *dive.moving_mass_position_m;
+  r.metrics["climb_net_mass_kg"] = m0_climb;
+  r.metrics["climb_horizontal_speed_m_s"] = climb.horizontal_speed_m_s;
+  r.metrics["climb_vertical_speed_m_s"] = climb.vertical_speed_m_s;
+  r.metrics["dive_margin_kg"] = pre.dive_margin_kg;
+  r.metrics["climb_margin_kg"] = pre.climb_margin_kg;
   if (best.feasible) {
     r.metrics["best_glide_angle_deg"] = best.glide_angle_rad * kRadToDeg;
     r.metrics["best_pitch_deg"] = best.pitch_rad * kRadToDeg;

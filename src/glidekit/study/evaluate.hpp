@@ -43,8 +43,12 @@ SimOutcome simulate(const io::RunTree& run, const io::SimOverrides& overrides = 
 /// end reason.
 CaseResult simulation_case(const io::RunTree& run, const io::SimOverrides& overrides = {});
 
-/// A sweep case from steady glides: the dive at the mission's pitch with the engine's full
-/// commanded volume, and the best glide for that net mass, at the surface density.
+/// A sweep case from steady glides, in the water in the middle of the yo-yo band (the hull
+/// compressed there, as the 6-DOF's pitch feed-forward and `glidekit optimize` take it): the
+/// dive and the climb at the mission's pitch with the engine at -+E (E the mission's engine
+/// volume) and the trim given, and the best glide for the dive's net mass. Feasible: the
+/// 6-DOF's pre-flight buoyancy budget passes (heavy with -E and light with +E at every depth
+/// of the band, sim/preflight.hpp), and both glides exist with the moving mass in its travel.
 CaseResult steady_case(const io::RunTree& run);
 
 }  // namespace glidekit::study

@@ -174,8 +174,18 @@ json num(double x, bool ok) {
 
 // The keys a steady glide and a steady spiral share (analysis::GlideSolution and
 // sim::TurnSolution name their fields alike).
+// The engine volume a solution needs against the engine's +-range_m3 (vehicle.buoyancy_engine
+// .range_m3): within_engine_range, and by how much it is beyond (0 within), cc. A glide that
+// needs more than the engine displaces is a solution of the equations, not one the vehicle can
+// set; null when the solution is infeasible.
+void engine_keys(json& j, bool ok, double engine_volume_m3, double range_m3) {
+  const double beyond = std::max(0.0, std::abs(engine_volume_m3) - range_m3);
+  j["within_engine_range"] = ok ? json(beyond <= 1e-9 * std::max(range_m3, 1e-6)) : json(nullptr);
+  j["engine_beyond_range_cc"] = num(beyond * 1e6, ok);
+}
+
 template <class Solution>
-void glide_keys(json& j, const Solution& s) {
+void glide_keys(json& j, const Solution& s, double range_m3) {
   const bool ok = s.feasible;
   j["feasible"] = ok;
   if (!ok) j["reason"] = s.reason;
@@ -189,13 +199,14 @@ void glide_keys(json& j, const Solution& s) {
   j["moving_mass_position_m"] =
       ok && s.moving_mass_position_m ? json(*s.moving_mass_position_m) : json(nullptr);
   j["engine_volume_cc"] = num(s.engine_volume_m3 * 1e6, ok);
+  engine_keys(j, ok, s.engine_volume_m3, range_m3);
 }
 
 // A steady spiral's row: the wings-level keys (of the spiral) and the turn's.
-json turn_json(const sim::TurnSolution& t) {
+json turn_json(const sim::TurnSolution& t, double range_m3) {
   const bool ok = t.feasible;
   json j;
-  glide_keys(j, t);
+  glide_keys(j, t, range_m3);
   j["turn_rate_deg_s"] = num(t.turn_rate_rad_s * kRadToDeg, ok);
   j["turn_radius_m"] = ok && t.turn_radius_m ? json(*t.turn_radius_m) : json(nullptr);
   j["roll_deg"] = num(t.roll_rad * kRadToDeg, ok);
@@ -205,7 +216,7 @@ json turn_json(const sim::TurnSolution& t) {
   return j;
 }
 
-json row_json(const Row& r) {
+json row_json(const Row& r, double range_m3) {
   json j;
   json req = {{"mode", r.mode}};
   if (r.mode == "inverse") {
@@ -219,12 +230,12 @@ json row_json(const Row& r) {
   if (r.turn) {
     req["rudder_deg"] = *r.rudder_deg;
     req["battery_roll_deg"] = *r.roll_deg;
-    j = turn_json(*r.turn);
+    j = turn_json(*r.turn, range_m3);
     j["request"] = req;
     return j;
   }
   j["request"] = req;
-  glide_keys(j, r.sol);
+  glide_keys(j, r.sol, range_m3);
   return j;
 }
 
@@ -251,36 +262,55 @@ void check_steady_request(const SteadyRequest& o) {
   if (!o.optimize.empty() && o.optimize != "horizontal-speed")
     throw InputError(fmt::format("--optimize: {} not in {{horizontal-speed}}", o.optimize));
   if (o.density_kg_m3) check_option("--density-kg-m3", *o.density_kg_m3, 900.0, 1100.0);
+  if (o.depth_m) check_option("--depth-m", *o.depth_m, 0.0, 11000.0);
 }
 
 json steady_doc(const io::RunTree& tree, bool vehicle_only, const SteadyRequest& o) {
-  constexpr double kDefaultDensity = 1025.0;
   const bool inverse = !o.speed_m_s.empty();
-  double rho = kDefaultDensity;
-  double t_c = kDefaultTemperatureC, sp = kDefaultSalinityPsu;
-  std::string rho_source = "default 1025 kg/m3";
-  std::string nu_source = "default 10 degC, 35 psu";
-  if (!vehicle_only && io::section_given(tree, "ocean")) {
-    cfg::Reader orr = tree.section("ocean");
-    const ocean::WaterProperties w0 = io::read_ocean(orr).water_at(0.0);
-    t_c = w0.temperature_c;
-    sp = w0.salinity_psu;
-    nu_source = "the run's ocean at the surface";
-    if (!o.density_kg_m3) {
-      rho = w0.density_kg_m3;
-      rho_source = "the run's ocean at the surface";
-    }
-  }
+  // The water: the run's ocean (the default run's when the tree is a vehicle alone or has no
+  // ocean section), at --depth-m or at the surface. Its temperature and salinity give the
+  // viscosity (the drag build-up is Reynolds-dependent); its density is the glide's unless
+  // --density-kg-m3 is given; at --depth-m the hull is at its volume there (pressure and
+  // temperature, vehicle/hull_volume.hpp [E01]), as in the 6-DOF.
+  const bool own_ocean = !vehicle_only && io::section_given(tree, "ocean");
+  const io::RunTree default_run = own_ocean ? io::RunTree() : io::load_run(std::nullopt);
+  cfg::Reader orr = own_ocean ? tree.section("ocean") : default_run.section("ocean");
+  const ocean::Ocean sea = io::read_ocean(orr);
+  const std::string ocean_name = own_ocean ? "the run's ocean" : "the default run's ocean";
+  const double max_depth = sea.bottom_depth_m()
+                               ? std::min(*sea.bottom_depth_m(), sea.profile().max_depth_m())
+                               : sea.profile().max_depth_m();
+  if (o.depth_m) check_option("--depth-m", *o.depth_m, 0.0, max_depth);
+  const double depth = o.depth_m.value_or(0.0);
+  const ocean::WaterProperties w = sea.water_at(depth);
+  const std::string water_name =
+      o.depth_m ? fmt::format("{} at {} m", ocean_name, depth) : ocean_name + " at the surface";
+  double rho = w.density_kg_m3;
+  std::string rho_source = water_name;
   if (o.density_kg_m3) {
     rho = *o.density_kg_m3;
     rho_source = "--density-kg-m3";
   }
-  const double nu = ocean::kinematic_viscosity(sp, t_c, rho);
+  const std::string nu_source =
+      fmt::format("{} ({:.2f} degC, {:.2f} psu)", water_name, w.temperature_c, w.salinity_psu);
+  const double nu = ocean::kinematic_viscosity(w.salinity_psu, w.temperature_c, rho);
   cfg::Reader vr = tree.section("vehicle");
   const io::VehicleConfig vc = io::read_vehicle_config(vr, rho);
-  const vehicle::Vehicle& v = *vc.vehicle;
   const auto& model = vc.hydro;
   tree.check_unknown();
+  // The glide's vehicle: its displaced volume the hull's at --depth-m (else the reference
+  // volume, as analysis::SteadyGlide assumes), and no hull law left, so that the 6-DOF of a
+  // steady turn (in water w) sees that same volume.
+  vehicle::Vehicle v = *vc.vehicle;
+  const double reference_volume = v.displaced_volume_m3;
+  if (o.depth_m)
+    v.displaced_volume_m3 = vehicle::hull_volume_m3(v, w.pressure_dbar, w.temperature_c);
+  v.hull_compressibility_per_dbar = 0.0;
+  v.thermal_expansion_per_c = 0.0;
+  const std::string hull_source =
+      o.depth_m
+          ? fmt::format("compressed to {:.2f} dbar, {:.2f} degC", w.pressure_dbar, w.temperature_c)
+          : std::string("reference volume (surface, reference temperature)");
 
   const analysis::SteadyGlide glide_solver(v, model, rho, nu);
   const double mass = v.mass_kg();
@@ -293,18 +323,16 @@ json steady_doc(const io::RunTree& tree, bool vehicle_only, const SteadyRequest&
   const std::vector<double> rudders =
       o.rudder_deg.empty() ? std::vector<double>{0.0} : o.rudder_deg;
   const std::vector<double> rolls = o.roll_deg.empty() ? std::vector<double>{0.0} : o.roll_deg;
-
-  // Spirals are solved in the 6-DOF in water at the vehicle's reference temperature and 35 psu
-  // (sim/steady_turn: the hull at its reference volume, as the steady glide assumes), so their
-  // glides take that water's viscosity too.
-  const analysis::SteadyGlide turn_solver(
-      v, model, rho, ocean::kinematic_viscosity(35.0, v.reference_temperature_c, rho));
+  // Spirals are flown by the 6-DOF (sim/steady_turn) in the glide's water and with its hull,
+  // so a spiral at rudder 0 and roll 0 is the straight glide.
+  ocean::WaterProperties turn_water = w;
+  turn_water.density_kg_m3 = rho;
   std::vector<Row> rows;
   const auto add = [&](Row r, double mirror) {
     r.net_mass_kg *= mirror;
     r.angle_deg *= mirror;
     const double a = r.angle_deg * kDegToRad;
-    const analysis::SteadyGlide& solver = turning ? turn_solver : glide_solver;
+    const analysis::SteadyGlide& solver = glide_solver;
     if (r.mode == "inverse")
       r.sol = solver.from_speed_and_glide_angle(r.speed_m_s, a);
     else if (r.mode == "pitch")
@@ -328,6 +356,7 @@ json steady_doc(const io::RunTree& tree, bool vehicle_only, const SteadyRequest&
         tq.vehicle = &v;
         tq.hydro = model.get();
         tq.density_kg_m3 = rho;
+        tq.water = turn_water;
         tq.glide = r.sol;
         tq.rudder_rad = rudder * kDegToRad;
         tq.roll_rad = roll * kDegToRad;
@@ -359,13 +388,23 @@ json steady_doc(const io::RunTree& tree, bool vehicle_only, const SteadyRequest&
   doc["mass_kg"] = mass;
   doc["density_kg_m3"] = rho;
   doc["density_source"] = rho_source;
+  doc["depth_m"] = o.depth_m ? json(*o.depth_m) : json(nullptr);
+  doc["water"] = {{"source", water_name},
+                  {"temperature_c", w.temperature_c},
+                  {"salinity_psu", w.salinity_psu},
+                  {"pressure_dbar", w.pressure_dbar},
+                  {"density_kg_m3", w.density_kg_m3}};
   doc["turning"] = turning;
   doc["kinematic_viscosity_m2_s"] = nu;
   doc["viscosity_source"] = nu_source;
+  doc["hull_volume_m3"] = v.displaced_volume_m3;
+  doc["hull_reference_volume_m3"] = reference_volume;
+  doc["hull_source"] = hull_source;
+  doc["engine_range_cc"] = v.buoyancy_engine.range_m3 * 1e6;
   doc["shallowest_dive_deg"] = num(dive.glide_angle_rad * kRadToDeg, dive.feasible);
   doc["shallowest_climb_deg"] = num(climb.glide_angle_rad * kRadToDeg, climb.feasible);
   json arr = json::array();
-  for (const Row& r : rows) arr.push_back(row_json(r));
+  for (const Row& r : rows) arr.push_back(row_json(r, v.buoyancy_engine.range_m3));
   doc["rows"] = arr;
   return doc;
 }

@@ -41,6 +41,11 @@ struct SteadyRequest {
   std::string optimize;  // "" or "horizontal-speed"
   bool both = false;     // also the mirrored rows
   std::optional<double> density_kg_m3;
+  /// The glide at this depth of the run's ocean: its density (unless density_kg_m3), its
+  /// temperature and salinity (the viscosity) and the hull compressed to its pressure and
+  /// temperature, as the 6-DOF flies there. Unset: the surface water, the hull at its
+  /// reference volume.
+  std::optional<double> depth_m;
   /// Steady turns (sim/steady_turn): rudder (actuator sign, positive to starboard) and
   /// moving-mass roll angles, deg; each combination with each glide. Empty: wings level.
   std::vector<double> rudder_deg, roll_deg;
@@ -49,9 +54,13 @@ struct SteadyRequest {
 void check_steady_request(const SteadyRequest& q);
 /// (vehicle [and ocean] sections, request) => one row per requested steady glide (and per
 /// rudder and roll angle when a turn is requested: then the row is the steady spiral with
-/// turn_rate_deg_s, turn_radius_m, roll_deg and sideslip_deg). The density is the request's,
-/// else the run's ocean at the surface (unless `vehicle_only`), else 1025; the viscosity that
-/// of the run's surface water, else of 10 degC, 35 psu at that density.
+/// turn_rate_deg_s, turn_radius_m, roll_deg and sideslip_deg, flown by the 6-DOF in the same
+/// water and with the same hull as the straight glide). The water is the run's ocean (the
+/// default run's when `vehicle_only` or the tree has no ocean section) at the request's
+/// depth_m, else at the surface: its temperature and salinity give the viscosity, its density
+/// the density unless the request gives one; `water`, `density_source` and
+/// `viscosity_source` say which. Each feasible row says whether its engine volume is within
+/// the engine's +-range (`within_engine_range`, `engine_beyond_range_cc`).
 nlohmann::json steady_doc(const io::RunTree& tree, bool vehicle_only, const SteadyRequest& q);
 
 struct OceanRequest {
