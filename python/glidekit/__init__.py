@@ -183,13 +183,15 @@ def steady(run: Run | str | dict | None = None, *, vehicle: str | None = None,
            net_volume_cc: Any = None, pitch_deg: Any = None, glide_angle_deg: Any = None,
            speed_m_s: Any = None, optimize: str | bool | None = None, both: bool = False,
            density_kg_m3: float | None = None, rudder_deg: Any = None, roll_deg: Any = None,
-           full: bool = False) -> list[dict] | dict:
+           depth_m: float | None = None, full: bool = False) -> list[dict] | dict:
     """Steady glides, as ``glidekit steady ... --json``: one row per combination of the net
     buoyancy values (net_mass_kg, net_buoyancy_pct or net_volume_cc; scalars or lists) and the
     angle rule (pitch_deg, glide_angle_deg, or optimize="horizontal-speed"), or the inverse
     (speed_m_s with glide_angle_deg). rudder_deg (positive to starboard) and roll_deg (the
     moving mass's roll angle) make each row the steady turn from that glide, with
-    turn_rate_deg_s, turn_radius_m, roll_deg and sideslip_deg. Returns the rows (list of
+    turn_rate_deg_s, turn_radius_m, roll_deg and sideslip_deg. depth_m: the glide in the run's
+    ocean (the default run's with vehicle=) at that depth, its density, viscosity and the hull
+    compressed there (default: the surface). Returns the rows (list of
     dicts); full=True returns the whole document (vehicle, density, shallowest glide angles,
     rows)."""
     if optimize is True:
@@ -198,7 +200,8 @@ def steady(run: Run | str | dict | None = None, *, vehicle: str | None = None,
                            _floats(net_buoyancy_pct), _floats(net_volume_cc), _floats(pitch_deg),
                            _floats(glide_angle_deg), _floats(speed_m_s), optimize or "",
                            bool(both), None if density_kg_m3 is None else float(density_kg_m3),
-                           _floats(rudder_deg), _floats(roll_deg))
+                           _floats(rudder_deg), _floats(roll_deg),
+                           None if depth_m is None else float(depth_m))
     return doc if full else doc["rows"]
 
 

@@ -38,7 +38,7 @@ void bind_analyses(py::module_& m) {
          std::vector<double> pitch_deg, std::vector<double> glide_angle_deg,
          std::vector<double> speed_m_s, std::string optimize, bool both,
          std::optional<double> density_kg_m3, std::vector<double> rudder_deg,
-         std::vector<double> roll_deg) {
+         std::vector<double> roll_deg, std::optional<double> depth_m) {
         study::SteadyRequest a{std::move(net_mass_kg),
                                std::move(net_buoyancy_pct),
                                std::move(net_volume_cc),
@@ -49,7 +49,8 @@ void bind_analyses(py::module_& m) {
                                both,
                                density_kg_m3,
                                std::move(rudder_deg),
-                               std::move(roll_deg)};
+                               std::move(roll_deg),
+                               depth_m};
         study::check_steady_request(a);
         const bool vehicle_only = !vehicle.empty();
         const io::RunTree tree =
@@ -59,7 +60,7 @@ void bind_analyses(py::module_& m) {
       py::arg("run"), py::arg("vehicle"), py::arg("sets"), py::arg("net_mass_kg"),
       py::arg("net_buoyancy_pct"), py::arg("net_volume_cc"), py::arg("pitch_deg"),
       py::arg("glide_angle_deg"), py::arg("speed_m_s"), py::arg("optimize"), py::arg("both"),
-      py::arg("density_kg_m3"), py::arg("rudder_deg"), py::arg("roll_deg"));
+      py::arg("density_kg_m3"), py::arg("rudder_deg"), py::arg("roll_deg"), py::arg("depth_m"));
 
   m.def(
       "ocean",

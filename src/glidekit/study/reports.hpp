@@ -41,14 +41,14 @@ struct SteadyRequest {
   std::string optimize;  // "" or "horizontal-speed"
   bool both = false;     // also the mirrored rows
   std::optional<double> density_kg_m3;
+  /// Steady turns (sim/steady_turn): rudder (actuator sign, positive to starboard) and
+  /// moving-mass roll angles, deg; each combination with each glide. Empty: wings level.
+  std::vector<double> rudder_deg, roll_deg;
   /// The glide at this depth of the run's ocean: its density (unless density_kg_m3), its
   /// temperature and salinity (the viscosity) and the hull compressed to its pressure and
   /// temperature, as the 6-DOF flies there. Unset: the surface water, the hull at its
   /// reference volume.
   std::optional<double> depth_m;
-  /// Steady turns (sim/steady_turn): rudder (actuator sign, positive to starboard) and
-  /// moving-mass roll angles, deg; each combination with each glide. Empty: wings level.
-  std::vector<double> rudder_deg, roll_deg;
 };
 /// The request's own consistency (before any run is loaded); InputError when inconsistent.
 void check_steady_request(const SteadyRequest& q);
