@@ -172,18 +172,21 @@ json num(double x, bool ok) {
   return ok ? json(x) : json(nullptr);
 }
 
-// The keys a steady glide and a steady spiral share (analysis::GlideSolution and
-// sim::TurnSolution name their fields alike).
 // The engine volume a solution needs against the engine's +-range_m3 (vehicle.buoyancy_engine
 // .range_m3): within_engine_range, and by how much it is beyond (0 within), cc. A glide that
 // needs more than the engine displaces is a solution of the equations, not one the vehicle can
-// set; null when the solution is infeasible.
+// set; null when the solution is infeasible. Within 0.01 cc of the range counts as within (a
+// glide at the engine's stop, as the 6-DOF flies with the engine fully in or out).
 void engine_keys(json& j, bool ok, double engine_volume_m3, double range_m3) {
-  const double beyond = std::max(0.0, std::abs(engine_volume_m3) - range_m3);
-  j["within_engine_range"] = ok ? json(beyond <= 1e-9 * std::max(range_m3, 1e-6)) : json(nullptr);
+  constexpr double kAtTheStopM3 = 1e-8;  // 0.01 cc
+  double beyond = std::abs(engine_volume_m3) - range_m3;
+  if (beyond <= kAtTheStopM3) beyond = 0.0;
+  j["within_engine_range"] = ok ? json(beyond == 0.0) : json(nullptr);
   j["engine_beyond_range_cc"] = num(beyond * 1e6, ok);
 }
 
+// The keys a steady glide and a steady spiral share (analysis::GlideSolution and
+// sim::TurnSolution name their fields alike).
 template <class Solution>
 void glide_keys(json& j, const Solution& s, double range_m3) {
   const bool ok = s.feasible;

@@ -26,7 +26,7 @@ struct DragQuery {
   double temperature_c = 10.0;  // for the viscosity (ocean/viscosity.hpp)
   double salinity_psu = 35.0;
 };
-/// Water a vehicle-only report assumes for the viscosity when no ocean is given.
+/// Water `glidekit hydro`'s drag breakdown assumes for the viscosity by default.
 inline constexpr double kDefaultTemperatureC = 10.0;
 inline constexpr double kDefaultSalinityPsu = 35.0;
 
