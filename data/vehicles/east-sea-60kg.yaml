@@ -7,6 +7,9 @@
 # Every number the paper does not give is a glidekit choice, marked CHOICE with its reason
 # (docs/vehicles.md repeats them). None was tuned to reproduce a figure of the paper.
 name: east-sea-60kg
+# Paper (design conditions): "the operating depth was limited to 200 m", the depth its engine
+# was sized and tested for (0-25 bar, its eq. 6-7). A mission below it is refused.
+depth_rating_m: 200
 hull:
   type: myring
   # CHOICE: diameter 0.25 m and a 0.30 m elliptic nose (n = 2), 0.45 m tail at 20 deg: a

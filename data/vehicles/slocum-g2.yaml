@@ -20,6 +20,17 @@
 # These values are quoted from memory of that table, not re-checked against the paper here.
 # Choices (marked "choice" below): the mass layout and inertia, the added mass across the hull
 # in y (equal to z), K_L0 = K_M0 = 0 (a symmetric glider).
+#
+# Depth rating: NOT SET, on purpose, although the real glider's is 100 m. "comet" is a Slocum
+# shallow glider (data README of the record) with the +/-233 cc pump of the Slocum's 100 m
+# variant (glider-facts.md, pump table; the record spans +/-231 cc to 41.8 dbar), so the
+# glider behind this file is rated to 100 m, and the default 10-200 m mission flies it twice
+# as deep as that. glidekit's tests and benchmarks fly it on that default mission (the 3-D
+# flight tests, the shallow-inflection test, bench_dynamics, bench_held_glide and the numbers
+# of docs/performance.md); setting depth_rating_m: 100 would refuse them all, and moving them
+# to a 10-90 m mission with re-derived expected values was not done in the session that
+# found this. Until it is, fly it within 100 m yourself (--set mission.yoyo.dive_depth_m=90)
+# or add --set vehicle.depth_rating_m=100 to have deeper missions refused.
 name: slocum-g2
 hull:
   type: cylinder

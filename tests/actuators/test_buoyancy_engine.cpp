@@ -59,7 +59,13 @@ TEST(BuoyancyEngine, RatesInterpolateBetweenTablePoints) {
   EXPECT_NEAR(p.pump_rate_m3_s(50.0), 9.5e-6, 1e-18);
   EXPECT_NEAR(p.pump_rate_m3_s(175.0), 7.5e-6, 1e-18);
   EXPECT_NEAR(p.pump_power_w(175.0), 45.0, 1e-12);
-  EXPECT_NEAR(p.pump_power_w(400.0), 60.0, 1e-12);  // held beyond the table
+  EXPECT_NEAR(p.pump_power_w(400.0), 60.0, 1e-12);  // the table itself holds its end
+  // pump_power() continues it with the hydraulic power at the last segment's incremental
+  // efficiency d(pQ)/dP = (2.5e6 * 6e-6 - 1e6 * 9e-6) / (60 - 30) = 0.2:
+  // 60 W + 1.5e6 Pa * 6e-6 m3/s / 0.2 = 105 W at 400 dbar.
+  EXPECT_NEAR(deep_pump_efficiency(p), 0.2, 1e-12);
+  EXPECT_NEAR(pump_power(p, 175.0), 45.0, 1e-12);
+  EXPECT_NEAR(pump_power(p, 400.0), 105.0, 1e-9);
   EXPECT_NEAR(p.return_rate_m3_s(50.0), 10e-6, 1e-18);
   EXPECT_DOUBLE_EQ(p.valve_power_w, 2.5);
   EXPECT_DOUBLE_EQ(p.supply_voltage_v, 36.0);  // default kept
@@ -89,6 +95,57 @@ TEST(BuoyancyEngine, PumpEnergyAtConstantPressureIsTablePowerTimesTime) {
     const double expected = p.pump_power_w(pressure) * time;
     EXPECT_NEAR(energy, expected, 1e-12 * expected) << "at " << pressure << " dbar";
   }
+}
+
+// Below the table's last pressure (250 dbar, [Seed]'s 25 bar test range) the energy of a
+// stroke keeps rising as the mechanical work p dV over the efficiency: with the rate held at
+// the table's end, E(p) = P0 T + p dV / eta, so the hydraulic part p dV / eta doubles from 250
+// to 500 dbar and quadruples to 1000 dbar. Before the fix the table's end value was held and
+// E was the same at 250, 500 and 1000 dbar (ratio 1), which this test fails.
+TEST(BuoyancyEngine, PumpEnergyKeepsRisingPastTheTableAsHydraulicWork) {
+  const BuoyancyEngineParams p = default_buoyancy_engine(kRange);
+  EXPECT_NEAR(deep_pump_efficiency(p), 0.65, 1e-12);  // the built-in table's eta
+  const double dv = 2 * kRange;
+  const auto stroke_energy = [&](double pressure) {
+    BuoyancyEngineState s = initial_buoyancy_engine(kRange, -kRange);
+    double energy = 0.0;
+    double t = 0.0;
+    for (int k = 0; k < 200; ++k, t += 1.0) {
+      command(p, kRange, s, t, kRange, pressure);
+      energy += pump_energy_between(s, t, t + 1.0);
+    }
+    EXPECT_DOUBLE_EQ(volume_at(s, t), kRange) << "at " << pressure << " dbar";
+    return energy;
+  };
+  const double t_stroke = dv / p.pump_rate_m3_s(250.0);  // rate held past the table
+  const double no_load_j = 5.0 * t_stroke;
+  const auto hydraulic_j = [&](double pressure) { return stroke_energy(pressure) - no_load_j; };
+  const double h250 = hydraulic_j(250.0);
+  EXPECT_NEAR(h250, 2.5e6 * dv / 0.65, 1e-9 * h250);
+  EXPECT_NEAR(hydraulic_j(500.0) / h250, 2.0, 1e-9);
+  EXPECT_NEAR(hydraulic_j(1000.0) / h250, 4.0, 1e-9);
+  // Never less than the mechanical work p dV (glider-facts.md: 600 cc at 20 bar ~ 1.2 kJ).
+  for (double pressure : {500.0, 1000.0, 5000.0})
+    EXPECT_GT(stroke_energy(pressure), pressure * 1e4 * dv) << "at " << pressure << " dbar";
+}
+
+TEST(BuoyancyEngine, DeepEfficiencyFallsBackToTheMeanOrTheMechanicalWork) {
+  // One point: no last segment, so the mean efficiency p Q / P at it: 1e6 * 1e-5 / 20 = 0.5,
+  // and 20 W + 2e6 Pa * 1e-5 m3/s / 0.5 = 60 W at 300 dbar.
+  cfg::Node n = map();
+  n.set("pump_pressure_dbar", list({100}));
+  n.set("pump_rate_m3_s", list({1e-5}));
+  n.set("pump_power_w", list({20}));
+  cfg::Reader r(n, "vehicle.buoyancy_engine");
+  BuoyancyEngineParams p = read_buoyancy_engine(r, kRange);
+  EXPECT_NEAR(deep_pump_efficiency(p), 0.5, 1e-12);
+  EXPECT_NEAR(pump_power(p, 300.0), 60.0, 1e-9);
+  EXPECT_NEAR(pump_power(p, 50.0), 20.0, 1e-12);
+  // A table that draws less than the hydraulic power: no efficiency above 1, so the mechanical
+  // work alone (eta = 1): 5 W + 2e6 * 1e-5 = 25 W at 300 dbar.
+  p.pump_power_w = Table1D({100}, {5});
+  EXPECT_DOUBLE_EQ(deep_pump_efficiency(p), 1.0);
+  EXPECT_NEAR(pump_power(p, 300.0), 25.0, 1e-9);
 }
 
 TEST(BuoyancyEngine, ReturnUsesValvePowerAndStopsAtTheLimit) {

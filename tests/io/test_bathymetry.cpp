@@ -114,7 +114,7 @@ std::string slope(const std::string& outside = "error") {
 
 TEST(BathymetryRun, InflectsAtTheAltitudeAboveTheBottomUnderTheGlider) {
   const SimRun r = read_sim_run(
-      load_run_text(run_yaml(slope(), "{dive_depth_m: 250, altitude_m: 20, cycles: 2}"), "r"));
+      load_run_text(run_yaml(slope(), "{dive_depth_m: 200, altitude_m: 20, cycles: 2}"), "r"));
   const sim::Model& m = r.model;
   // The water column reaches the deepest bottom of the grid, not only the launch point's.
   EXPECT_GE(m.max_depth_m, 261.0);
@@ -146,7 +146,7 @@ TEST(BathymetryRun, InflectsAtTheAltitudeAboveTheBottomUnderTheGlider) {
 TEST(BathymetryRun, GroundingEndsTheRunWithTheBottomUnderTheGlider) {
   sim::Data d;
   const SimRun r =
-      read_sim_run(load_run_text(run_yaml(slope(), "{dive_depth_m: 250, cycles: 1}"), "r"));
+      read_sim_run(load_run_text(run_yaml(slope(), "{dive_depth_m: 200, cycles: 1}"), "r"));
   sim::run(r.model, d);
   EXPECT_TRUE(d.failed());
   EXPECT_EQ(d.end.code, sim::EndCode::hit_bottom) << sim::end_code_name(d.end.code);

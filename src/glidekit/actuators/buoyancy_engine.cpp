@@ -117,6 +117,36 @@ BuoyancyEngineParams read_buoyancy_engine(cfg::Reader& r, double range_m3) {
   return e;
 }
 
+double deep_pump_efficiency(const BuoyancyEngineParams& e) noexcept {
+  const std::vector<double>& p = e.pump_power_w.x();
+  const std::vector<double>& w = e.pump_power_w.y();
+  const std::vector<double>& q = e.pump_rate_m3_s.y();
+  const std::size_t n = p.size();
+  if (n == 0 || q.size() != n) return 1.0;
+  const auto hydraulic_w = [&](std::size_t i) { return p[i] * kPaPerDbar * q[i]; };  // p*Q
+  const auto physical = [](double eta) { return eta > 0.0 && eta <= 1.0; };
+  if (n >= 2) {
+    const double dh = hydraulic_w(n - 1) - hydraulic_w(n - 2);
+    const double dw = w[n - 1] - w[n - 2];
+    if (dw > 0.0 && physical(dh / dw)) return dh / dw;
+  }
+  if (w[n - 1] > 0.0 && physical(hydraulic_w(n - 1) / w[n - 1]))
+    return hydraulic_w(n - 1) / w[n - 1];
+  return 1.0;
+}
+
+double pump_power(const BuoyancyEngineParams& e, double pressure_dbar) noexcept {
+  const std::vector<double>& p = e.pump_power_w.x();
+  if (p.empty() || e.pump_rate_m3_s.empty() || !(pressure_dbar > p.back()))
+    return e.pump_power_w(pressure_dbar);
+  // Past the table: hydraulic power p*Q over the deep-end efficiency, added to the table's
+  // last power (glider-facts.md: work p*dV; docs/actuators-control.md, "Deeper than the
+  // table"). The rate is the table's, held (Fig. 10 of [Seed]: almost constant with p).
+  const double q_end = e.pump_rate_m3_s(p.back());
+  return e.pump_power_w.y().back() +
+         (pressure_dbar - p.back()) * kPaPerDbar * q_end / deep_pump_efficiency(e);
+}
+
 BuoyancyEngineState initial_buoyancy_engine(double range_m3, double v0_m3, double t0_s) noexcept {
   BuoyancyEngineState s;
   s.motion = hold(t0_s, std::clamp(v0_m3, -range_m3, range_m3));
@@ -131,7 +161,7 @@ void command(const BuoyancyEngineParams& p, double range_m3, BuoyancyEngineState
   if (target > v) {
     // Pump-out (forward): rate and power at the tick's pressure ([Seed] eq. 6).
     s.motion = start_motion(t0_s, v, target, p.pump_rate_m3_s(pressure_dbar),
-                            p.pump_power_w(pressure_dbar));
+                            pump_power(p, pressure_dbar));
     s.direction = EngineDirection::pump;
   } else if (target < v) {
     // Return (backward) through the solenoid valve: rate at the pressure (eq. 7).

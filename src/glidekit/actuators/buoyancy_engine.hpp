@@ -9,6 +9,11 @@
 // defaults are derived in docs/actuators-control.md (hydraulic power p*Q/eta + no-load).
 //
 // Zero-order hold: the rate and power are taken at the pressure of the commanding tick.
+//
+// Deeper than the pump tables' last pressure the rate is held (the paper's "advancing speed
+// remained almost constant, regardless of the pressure", Fig. 10) and the power keeps rising
+// with the hydraulic power p*Q (mechanical work p*dV, glider-facts.md) at the efficiency of the
+// table's deep end: pump_power(), not the table's held end value.
 #pragma once
 
 #include "glidekit/actuators/motion.hpp"
@@ -22,7 +27,8 @@ namespace glidekit::actuators {
 // functions that clamp to it take it as `range_m3`.
 struct BuoyancyEngineParams {
   Table1D pump_rate_m3_s;    // forward rate vs external pressure [dbar] (eq. 6 curve)
-  Table1D pump_power_w;      // forward electrical power vs pressure [dbar] (eq. 6)
+  Table1D pump_power_w;      // forward electrical power vs pressure [dbar] (eq. 6); read it
+                             // through pump_power(), which continues it past its last point
   Table1D return_rate_m3_s;  // backward rate vs pressure [dbar] (eq. 7)
   double valve_power_w = 0;  // solenoid valve power while returning
   double supply_voltage_v = 0;
@@ -35,6 +41,16 @@ BuoyancyEngineParams default_buoyancy_engine(double range_m3);
 /// pump_rate_m3_s, pump_power_w, return_pressure_dbar, return_rate_m3_s, valve_power_w,
 /// supply_voltage_v.
 BuoyancyEngineParams read_buoyancy_engine(cfg::Reader& r, double range_m3);
+
+/// Forward electrical power at external pressure p [dbar], W. Within the table: the table.
+/// Past its last point p_e: P(p) = P(p_e) + (p - p_e) * Q(p_e) / eta_e, the hydraulic power
+/// p*Q (rate held at Q(p_e)) over the deep-end efficiency eta_e = deep_pump_efficiency().
+double pump_power(const BuoyancyEngineParams& e, double pressure_dbar) noexcept;
+/// eta_e, hydraulic over electrical power at the table's deep end: the incremental efficiency
+/// d(p*Q)/dP of its last segment when that lies in (0, 1] (0.65 for the built-in table, whose
+/// P = P0 + p*Q/0.65); else the mean p*Q/P at the last point when in (0, 1]; else 1 (the
+/// mechanical work p*dV alone, the least any pump can draw).
+double deep_pump_efficiency(const BuoyancyEngineParams& e) noexcept;
 
 enum class EngineDirection { idle, pump, ret };
 

@@ -145,8 +145,8 @@ BudgetResult buoyancy_budget(const vehicle::Vehicle& v,
     // Pumping 2h/rho out at the deep inflection, returning it at the shallow one, at the
     // engine tables' rate and power (actuators/buoyancy_engine.hpp, [Seed] eqs. 6-7).
     const double dV = 2.0 * c.half_range_m3;
-    c.pump_energy_per_cycle_j =
-        engine.pump_power_w(w2.pressure_dbar) * dV / engine.pump_rate_m3_s(w2.pressure_dbar);
+    c.pump_energy_per_cycle_j = actuators::pump_power(engine, w2.pressure_dbar) * dV /
+                                engine.pump_rate_m3_s(w2.pressure_dbar);
     c.return_energy_per_cycle_j =
         engine.valve_power_w * dV / engine.return_rate_m3_s(w1.pressure_dbar);
     if (c.feasible && c.cycle_distance_m > 0)

@@ -256,7 +256,7 @@ Evaluation evaluate_candidate(const io::RunTree& base, const OptimizeSpec& spec,
     f.climb_vertical_speed_m_s = climb.vertical_speed_m_s;
     const double q_pump = a.engine.pump_rate_m3_s(w2.pressure_dbar);
     const double q_ret = a.engine.return_rate_m3_s(w1.pressure_dbar);
-    f.energy_per_cycle_j = a.engine.pump_power_w(w2.pressure_dbar) * 2 * E / q_pump +
+    f.energy_per_cycle_j = actuators::pump_power(a.engine, w2.pressure_dbar) * 2 * E / q_pump +
                            a.engine.valve_power_w * 2 * E / q_ret +
                            actuators::hotel_power_w(a.hotel, actuators::Phase::dive) * td +
                            actuators::hotel_power_w(a.hotel, actuators::Phase::climb) * tc;
