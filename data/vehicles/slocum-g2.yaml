@@ -67,6 +67,19 @@ moving_mass:
 buoyancy_engine:
   range_m3: 0.000233   # the 100 m pump, +/-233 cc (glider-facts.md; the record spans +/-231 cc)
   position_m: [0.75, 0.0, 0.0]
+battery:
+  # A Slocum's pack and hotel load from one operator's measured energy budget
+  # (glider-facts.md, "A measured Slocum energy budget"): 3381 Wh, 90 % usable. Without this
+  # section the run took east-sea-60kg's 17 MJ pack (the seed paper's 400 cells, 100 % usable).
+  capacity_wh: 3381
+  usable_fraction: 0.9
+hotel:
+  # Same budget: 1.31 W diving, 1.00 W climbing, 5.5498 W during satellite communication at the
+  # surface (the 389.37 J a surfacing costs besides is not modelled). Without this section the
+  # run took the 0.5 W default (the seed paper's 60 kg glider's, docs/actuators-control.md).
+  dive_w: 1.31
+  climb_w: 1.00
+  surface_w: 5.5498
 hydro:
   model: lift-drag
   reference_density_kg_m3: 1025

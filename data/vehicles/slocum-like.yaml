@@ -45,6 +45,18 @@ moving_mass:
 buoyancy_engine:
   range_m3: 0.0005
   position_m: [0.75, 0.0, 0.0]
+battery:
+  # CHOICE: Leonard & Graver's set gives no battery or hotel load. This laboratory model has a
+  # Slocum G2's size, so it carries a real Slocum's pack and hotel load (glider-facts.md, "A
+  # measured Slocum energy budget"), as slocum-g2 does, rather than east-sea-60kg's 17 MJ pack
+  # and 0.5 W, which it took when these sections were absent: 3381 Wh, 90 % usable.
+  capacity_wh: 3381
+  usable_fraction: 0.9
+hotel:
+  # Same budget: 1.31 W diving, 1.00 W climbing, 5.5498 W at the surface (satellite link).
+  dive_w: 1.31
+  climb_w: 1.00
+  surface_w: 5.5498
 hydro:
   model: lift-drag
   K_L0: 0
