@@ -25,24 +25,9 @@ EndCondition check_end(const Model& m, const Data& d) {
   const double t = d.t_s;
   if (!d.x.allFinite()) return ended(d, EndCode::non_finite_state);
   const Vector3 p = dynamics::position(d.x);
-  const Vector3 e = dynamics::euler_from_quaternion(dynamics::attitude(d.x));
-  if (std::abs(e[1]) > s.max_abs_pitch_rad)
-    return ended(d, EndCode::pitch_envelope, e[1], s.max_abs_pitch_rad);
-  if (std::abs(e[0]) > s.max_abs_roll_rad)
-    return ended(d, EndCode::roll_envelope, e[0], s.max_abs_roll_rad);
-  // Angle of attack, once the glider flies (from its first inflection on, and above a speed:
-  // the launch from rest may slide tail first, and at rest the flow angle means nothing):
-  // beyond the limit the glider flies tail first, outside what the flight model describes.
-  const double speed = d.dyn.nu_r.head<3>().norm();
-  const double aoa = std::atan2(d.dyn.nu_r[2], d.dyn.nu_r[0]);
-  if (d.ctl.yoyo.inflections > 0 && speed > s.min_speed_for_aoa_m_s &&
-      std::abs(aoa) > s.max_abs_angle_of_attack_rad) {
-    EndCondition c =
-        ended(d, EndCode::angle_of_attack_envelope, aoa, s.max_abs_angle_of_attack_rad);
-    c.speed_m_s = speed;
-    return c;
-  }
-  if (speed > s.max_speed_m_s) return ended(d, EndCode::speed_envelope, speed, s.max_speed_m_s);
+  // Out of the water first: above the surface no check of the flight model means anything,
+  // and a glider that broaches leaves its envelope on the way (tail first, pitched the wrong
+  // way): checked after them, the envelope was reported instead of the broach.
   if (p.z() < 0) {
     if (d.act.phase == actuators::Phase::surface) return ended(d, EndCode::surfaced);
     // A broach: the glider came out of the water while diving or climbing. Diving after an
@@ -55,6 +40,30 @@ EndCondition check_end(const Model& m, const Data& d) {
     c.inflection_rise_m_s = d.inflection_rise_m_s;
     return c;
   }
+  const Vector3 e = dynamics::euler_from_quaternion(dynamics::attitude(d.x));
+  if (std::abs(e[1]) > s.max_abs_pitch_rad)
+    return ended(d, EndCode::pitch_envelope, e[1], s.max_abs_pitch_rad);
+  if (std::abs(e[0]) > s.max_abs_roll_rad)
+    return ended(d, EndCode::roll_envelope, e[0], s.max_abs_roll_rad);
+  // Angle of attack, once the glider flies (from its first inflection on, and above a speed:
+  // the launch from rest may slide tail first, and at rest the flow angle means nothing):
+  // beyond the limit the glider flies tail first, outside what the flight model describes.
+  // Not while it is being carried to the surface: diving after an inflection, still light
+  // (buoyancy above weight) and rising, it slides up tail first because the engine has not
+  // yet made it heavy; that ends as a broach (above) or, once the engine catches up, as a
+  // dive, and the broach is the cause to report, not the flow angle on the way.
+  const double speed = d.dyn.nu_r.head<3>().norm();
+  const double aoa = std::atan2(d.dyn.nu_r[2], d.dyn.nu_r[0]);
+  const bool carried_up = d.act.phase == actuators::Phase::dive && d.dyn.B_n > d.dyn.W_n &&
+                          d.dyn.p_dot.z() < 0;  // NED: rising
+  if (d.ctl.yoyo.inflections > 0 && !carried_up && speed > s.min_speed_for_aoa_m_s &&
+      std::abs(aoa) > s.max_abs_angle_of_attack_rad) {
+    EndCondition c =
+        ended(d, EndCode::angle_of_attack_envelope, aoa, s.max_abs_angle_of_attack_rad);
+    c.speed_m_s = speed;
+    return c;
+  }
+  if (speed > s.max_speed_m_s) return ended(d, EndCode::speed_envelope, speed, s.max_speed_m_s);
   // Grounding: at or below the bottom under the glider (a bathymetry's, or the constant).
   if (const std::optional<double> bottom = m.ocean->bottom_depth_at(p);
       bottom && p.z() >= *bottom) {

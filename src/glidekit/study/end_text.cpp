@@ -78,7 +78,9 @@ io::EndText end_text(const sim::Model& m, const sim::EndCondition& e) {
       return {why,
               "the engine could not make the glider heavy before it reached the surface: try a "
               "deeper mission.yoyo.climb_depth_m, a smaller buoyancy_fraction or a shallower "
-              "pitch_deg"};
+              "pitch_deg; or, if the vehicle is ballasted for lighter water than this ocean's "
+              "(east-sea-60kg is neutral in the East Sea's summer surface water, 1023 kg/m3), "
+              "re-ballast it for this ocean with glidekit trim"};
     }
     case EndCode::hit_bottom:
       return {fmt::format("hit the bottom ({:.1f} m) at t = {:.1f} s, {:.0f} m north and {:.0f} m "
