@@ -87,8 +87,13 @@ TEST(GriddedCurrentRun, OutsideErrorInsideTheGridFliesTheWholeRun) {
   const Flown f = fly(run_yaml(37.5, gridded("error")));
   EXPECT_FALSE(f.data.failed()) << f.data.end.detail;
   EXPECT_NEAR(f.data.t_s, 600.0, 1.0);
-  // Diving below the grid's deepest level (200 m) leaves it too.
-  const Flown deep = fly(run_yaml(37.5, gridded("error"), 250, 1200));
+  // Diving below the grid's deepest level (200 m) leaves it too. (east-sea-60kg is rated to
+  // 200 m, its file's depth_rating_m: raised here so that the glider can go below the grid.)
+  std::string deep_yaml = run_yaml(37.5, gridded("error"), 250, 1200);
+  const std::string builtin = "vehicle: {builtin: east-sea-60kg}";
+  deep_yaml.replace(deep_yaml.find(builtin), builtin.size(),
+                    "vehicle: {builtin: east-sea-60kg, depth_rating_m: 300}");
+  const Flown deep = fly(deep_yaml);
   EXPECT_TRUE(deep.data.failed());
   EXPECT_NE(deep.data.end.detail.find("depth out of range"), std::string::npos)
       << deep.data.end.detail;

@@ -24,6 +24,9 @@ Vehicle read_builtin(const std::string& name) {
   if (auto b = r.optional_section("battery"))  // its energy keys: actuators::read_battery
     for (const char* k : {"cell_voltage_v", "cell_capacity_ah", "capacity_wh", "usable_fraction"})
       b->raw(k);
+  if (auto h = r.optional_section("hotel"))  // actuators::read_hotel
+    for (const char* k : {"power_w", "dive_w", "climb_w", "surface_w"}) h->raw(k);
+  r.raw("depth_rating_m");  // read by io (the run's depths against it)
   r.log()->check_unknown(root, "vehicle");
   return v;
 }
