@@ -86,6 +86,10 @@ int simulate(const Options& o) {
   const io::SimRun& r = outcome.run;
   sim::Data& d = outcome.data;
   const sim::Summary& s = outcome.summary;
+  // The defaults the vehicle took for want of its own keys, and whose they are (also
+  // `defaults_used` in the summary JSON).
+  for (const std::string& n : io::defaults_used(r.model))
+    std::fprintf(stderr, "glidekit simulate: note: %s\n", n.c_str());
   std::vector<std::filesystem::path> written;
   if (!o.og1.empty()) {
     io::write_og1_netcdf(o.og1, r.model, d);

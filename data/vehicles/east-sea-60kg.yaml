@@ -135,6 +135,10 @@ battery:
     - name: moving pack
       cells: 200
       moving: true
+hotel:
+  # CHOICE: 0.5 W in every phase, close to the 0.46 W the paper's 23.2 days imply beside its
+  # 3935 J per 490.5 s cycle (docs/actuators-control.md, "Hotel load"); the built-in default.
+  power_w: 0.5
 ballast:
   # CHOICE: 2.5 kg of trim lead placed where it puts the CG under the CB with the battery at
   # mid-travel (station 0.869 m) and 4 cm below the axis: CG 10 mm below the CB.

@@ -77,7 +77,7 @@ TEST(Energy, BatteryDrainEqualsSumOfConsumers) {
   cfg::Reader rr(e, "rudder");
   p.rudder = read_rudder(rr);
   p.thruster = default_thruster();
-  p.hotel = HotelParams{0.5, 0.6, 2.0};
+  p.hotel = HotelParams{0.5, 0.6, 2.0, false};
   p.battery = battery_from_cells(400, 3.7, 3.2);
 
   ActuatorState s;

@@ -38,7 +38,9 @@ BatteryParams read_battery(cfg::Reader& r) {
   // Cells: up to 5 V (lithium chemistries are 1.2-4.2 V) and 1 kAh each.
   const double v = r.number_or("cell_voltage_v", kCellVoltageV, cfg::range_open_low(0, 5));
   const double ah = r.number_or("cell_capacity_ah", kCellCapacityAh, cfg::range_open_low(0, 1000));
-  return battery_from_cells(cells, v, ah, usable);
+  BatteryParams p = battery_from_cells(cells, v, ah, usable);
+  p.is_default = !by_cells;
+  return p;
 }
 
 }  // namespace glidekit::actuators

@@ -9,11 +9,15 @@ namespace glidekit::actuators {
 struct BatteryParams {
   double capacity_j = 0;       // nominal
   double usable_fraction = 1;  // of the nominal capacity
+  // No capacity key given (neither capacity_wh nor cells/cell_voltage_v/cell_capacity_ah):
+  // the capacity is the built-in default, [Seed]'s pack, i.e. east-sea-60kg's. The output says
+  // so (io::defaults_used): another glider's file without a battery gets that pack.
+  bool is_default = false;
   double usable_j() const noexcept { return capacity_j * usable_fraction; }
 };
 
 /// Keys: cells + cell_voltage_v + cell_capacity_ah, or capacity_wh; usable_fraction (1).
-/// With neither, [Seed]'s pack (400 x 3.7 V x 3.2 Ah).
+/// With neither, [Seed]'s pack (400 x 3.7 V x 3.2 Ah), and is_default is set.
 BatteryParams read_battery(cfg::Reader& r);
 BatteryParams battery_from_cells(double cells, double cell_voltage_v, double cell_capacity_ah,
                                  double usable_fraction = 1) noexcept;

@@ -29,6 +29,7 @@ HotelParams read_hotel(cfg::Reader& r) {
   p.dive_w = r.number_or("dive_w", all, watts);
   p.climb_w = r.number_or("climb_w", all, watts);
   p.surface_w = r.number_or("surface_w", all, watts);
+  p.is_default = !r.has("power_w") && !r.has("dive_w") && !r.has("climb_w") && !r.has("surface_w");
   return p;
 }
 

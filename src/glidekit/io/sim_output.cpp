@@ -161,7 +161,27 @@ nlohmann::json summary_json(const sim::Model& m, const sim::Summary& s, const En
   hc["dive"] = phase(h.dive_yaw, h.dive);
   hc["climb"] = phase(h.climb_yaw, h.climb);
   j["heading_control"] = hc;
+  // Only when the vehicle took a default (a list: the sweep's and Monte Carlo's flattened
+  // metrics, which read these documents, keep their columns for vehicles that give their own).
+  if (std::vector<std::string> notes = defaults_used(m); !notes.empty())
+    j["defaults_used"] = std::move(notes);
   return j;
+}
+
+std::vector<std::string> defaults_used(const sim::Model& m) {
+  std::vector<std::string> out;
+  const actuators::BatteryParams& b = m.actuators.battery;
+  if (b.is_default)
+    out.push_back(fmt::format(
+        "vehicle.battery gives no capacity: the built-in default is east-sea-60kg's pack (the "
+        "seed paper's 400 cells x 3.7 V x 3.2 Ah = {:.2f} MJ), {:.0f} % usable",
+        b.capacity_j / 1e6, 100.0 * b.usable_fraction));
+  if (m.actuators.hotel.is_default)
+    out.push_back(fmt::format(
+        "vehicle.hotel gives no power: the built-in default is east-sea-60kg's {:.2g} W in "
+        "every phase (from the seed paper's endurance)",
+        m.actuators.hotel.dive_w));
+  return out;
 }
 
 void write_time_series_csv(const std::filesystem::path& path, const sim::Data& d) {

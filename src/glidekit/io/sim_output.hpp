@@ -27,6 +27,10 @@ struct EndText {
 
 /// The summary as `glidekit simulate --json` prints it.
 nlohmann::json summary_json(const sim::Model& m, const sim::Summary& s, const EndText& end);
+/// The built-in defaults the run's vehicle took for want of its own keys (a battery capacity,
+/// a hotel load), one sentence each naming whose they are: `defaults_used` in the summary
+/// JSON (present only when not empty), and a note on glidekit simulate's stderr.
+std::vector<std::string> defaults_used(const sim::Model& m);
 
 /// The UTC time of the run's t = 0 (seconds since 1970): Model::start_utc_unix_s
 /// (mission.start_utc), else the ocean's (a gridded current's start); nullopt without one.
