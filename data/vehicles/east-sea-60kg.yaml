@@ -7,6 +7,9 @@
 # Every number the paper does not give is a glidekit choice, marked CHOICE with its reason
 # (docs/vehicles.md repeats them). None was tuned to reproduce a figure of the paper.
 name: east-sea-60kg
+# Paper (design conditions): "the operating depth was limited to 200 m", the depth its engine
+# was sized and tested for (0-25 bar, its eq. 6-7). A mission below it is refused.
+depth_rating_m: 200
 hull:
   type: myring
   # CHOICE: diameter 0.25 m and a 0.30 m elliptic nose (n = 2), 0.45 m tail at 20 deg: a
@@ -132,6 +135,10 @@ battery:
     - name: moving pack
       cells: 200
       moving: true
+hotel:
+  # CHOICE: 0.5 W in every phase, close to the 0.46 W the paper's 23.2 days imply beside its
+  # 3935 J per 490.5 s cycle (docs/actuators-control.md, "Hotel load"); the built-in default.
+  power_w: 0.5
 ballast:
   # CHOICE: 2.5 kg of trim lead placed where it puts the CG under the CB with the battery at
   # mid-travel (station 0.869 m) and 4 cm below the axis: CG 10 mm below the CB.

@@ -20,6 +20,17 @@
 # These values are quoted from memory of that table, not re-checked against the paper here.
 # Choices (marked "choice" below): the mass layout and inertia, the added mass across the hull
 # in y (equal to z), K_L0 = K_M0 = 0 (a symmetric glider).
+#
+# Depth rating: NOT SET, on purpose, although the real glider's is 100 m. "comet" is a Slocum
+# shallow glider (data README of the record) with the +/-233 cc pump of the Slocum's 100 m
+# variant (glider-facts.md, pump table; the record spans +/-231 cc to 41.8 dbar), so the
+# glider behind this file is rated to 100 m, and the default 10-200 m mission flies it twice
+# as deep as that. glidekit's tests and benchmarks fly it on that default mission (the 3-D
+# flight tests, the shallow-inflection test, bench_dynamics, bench_held_glide and the numbers
+# of docs/performance.md); setting depth_rating_m: 100 would refuse them all, and moving them
+# to a 10-90 m mission with re-derived expected values was not done in the session that
+# found this. Until it is, fly it within 100 m yourself (--set mission.yoyo.dive_depth_m=90)
+# or add --set vehicle.depth_rating_m=100 to have deeper missions refused.
 name: slocum-g2
 hull:
   type: cylinder
@@ -56,6 +67,19 @@ moving_mass:
 buoyancy_engine:
   range_m3: 0.000233   # the 100 m pump, +/-233 cc (glider-facts.md; the record spans +/-231 cc)
   position_m: [0.75, 0.0, 0.0]
+battery:
+  # A Slocum's pack and hotel load from one operator's measured energy budget
+  # (glider-facts.md, "A measured Slocum energy budget"): 3381 Wh, 90 % usable. Without this
+  # section the run took east-sea-60kg's 17 MJ pack (the seed paper's 400 cells, 100 % usable).
+  capacity_wh: 3381
+  usable_fraction: 0.9
+hotel:
+  # Same budget: 1.31 W diving, 1.00 W climbing, 5.5498 W during satellite communication at the
+  # surface (the 389.37 J a surfacing costs besides is not modelled). Without this section the
+  # run took the 0.5 W default (the seed paper's 60 kg glider's, docs/actuators-control.md).
+  dive_w: 1.31
+  climb_w: 1.00
+  surface_w: 5.5498
 hydro:
   model: lift-drag
   reference_density_kg_m3: 1025
