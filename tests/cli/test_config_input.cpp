@@ -66,7 +66,7 @@ TEST(CliConfigInput, FiniteValuesThatOverflowAreRefused) {
 
 TEST(CliConfigInput, DepthsBeyondTheRatingOrTheProfile) {
   // A vehicle's stated rating, and a profile that says it does not extrapolate.
-  expect_refused("simulate --set vehicle.depth_rating_m=150", "below the depth rating");
+  expect_refused("simulate --set vehicle.depth_rating_m=150", "deeper than the depth rating");
   // (east-sea-60kg is rated to 200 m: the rating is raised so that the profile's check is
   // the one reached)
   expect_refused(
@@ -76,7 +76,7 @@ TEST(CliConfigInput, DepthsBeyondTheRatingOrTheProfile) {
   // The built-in vehicle's own rating (its file, from the seed paper's 200 m) refuses a deeper
   // dive: before, a 5000 m dive flew to exit 0.
   expect_refused("simulate --set mission.yoyo.dive_depth_m=5000",
-                 "5000 m is below the depth rating of vehicle 'east-sea-60kg' "
+                 "5000 m is deeper than the depth rating of vehicle 'east-sea-60kg' "
                  "(vehicle.depth_rating_m: 200 m)");
   // Within both: it flies (shortened to one cycle).
   const CliResult ok =

@@ -1,7 +1,7 @@
 // A glider that reaches the surface is reported as a broach, with its advice, not as the
 // angle of attack it slides up with (sim/envelope.cpp). The built-in vehicle is ballasted for
-// east-sea-summer (neutral at 60.0 kg in its 1023 kg/m3 surface water); the built-in uniform
-// ocean (10 degC, 35 PSU: 1027 kg/m3) makes it 0.2 kg light (glidekit trim: neutral mass
+// east-sea-summer (its file's trim); the built-in uniform ocean (10 degC, 35 PSU: 1026.95
+// kg/m3 at the surface) makes it 0.2 kg light (glidekit trim: neutral mass
 // 60.20 kg), so after the first shallow inflection the engine cannot make it heavy before the
 // surface. Before the fix the run ended with "angle of attack -134.3 deg ... outside the
 // envelope".
@@ -22,6 +22,18 @@ TEST(BroachInUniformWater, IsReportedAsTheBroachWithTheBallastAdvice) {
   EXPECT_NE(r.err.find("after inflecting at 9."), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find("angle of attack"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("glidekit trim"), std::string::npos) << r.err;
+  // The advice weighs the glider that flew against this ocean's surface water (it named
+  // east-sea-60kg and the East Sea whatever flew): 60 kg against 60.20 kg neutral in
+  // uniform's 1026.95 kg/m3 (TEOS-10 at 10 degC, 35 PSU, 0 dbar).
+  EXPECT_NE(r.err.find("east-sea-60kg weighs 60.0"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("neutral in this ocean's surface water, 1026.95 kg/m3, is 60.19"),
+            std::string::npos)
+      << r.err;
+  const testing::CliResult sl = testing::run_glidekit(
+      "simulate --vehicle slocum-like --set ocean.builtin=uniform --cycles 2");
+  EXPECT_EQ(sl.exit_code, 1) << sl.err;
+  EXPECT_NE(sl.err.find("slocum-like weighs"), std::string::npos) << sl.err;
+  EXPECT_EQ(sl.err.find("east-sea-60kg"), std::string::npos) << sl.err;
   const testing::CliResult j =
       testing::run_glidekit("simulate --set ocean.builtin=uniform --cycles 2 --json");
   EXPECT_EQ(j.exit_code, 1);

@@ -100,7 +100,7 @@ void check_depths(cfg::Reader& mr, cfg::Reader& sr, const sim::Model& m,
   const double dive = m.control.yoyo.dive_depth_m;
   const auto deepest = [&](double z, cfg::Reader& r, const char* key) {
     if (rating_m && z > *rating_m)
-      r.fail(key, fmt::format("{} m is below the depth rating of vehicle '{}' "
+      r.fail(key, fmt::format("{} m is deeper than the depth rating of vehicle '{}' "
                               "(vehicle.depth_rating_m: {} m)",
                               z, v.name, *rating_m));
     const ocean::Profile& p = m.ocean->profile();

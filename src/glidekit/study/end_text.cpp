@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "glidekit/core/types.hpp"
+#include "glidekit/vehicle/hull_volume.hpp"
 
 namespace glidekit::study {
 
@@ -53,7 +54,12 @@ io::EndText end_text(const sim::Model& m, const sim::EndCondition& e) {
     case EndCode::too_heavy_to_climb:
       return {preflight_failure(m, e), preflight_advice(e)};
     case EndCode::non_finite_state:
-      return {fmt::format("the state became NaN or infinite at t = {:.1f} s", e.t_s), {}};
+      return {fmt::format("the state became NaN or infinite at t = {:.1f} s", e.t_s),
+              "a state that grows without bound within a few seconds is usually the fixed RK4 "
+              "step outside the stability region of the fastest mode at this speed (the "
+              "automatic step is chosen at the mid-band glides, sim/model.cpp): try a smaller "
+              "simulation.step_s or simulation.integrator: dopri5, and check the speed and "
+              "angles in the time series before it"};
     case EndCode::pitch_envelope:
       return {outside("pitch", e), {}};
     case EndCode::roll_envelope:
@@ -75,12 +81,21 @@ io::EndText end_text(const sim::Model& m, const sim::EndCondition& e) {
       if (!e.after_inflection) return {why, {}};
       why += fmt::format(", {:.0f} s after inflecting at {:.1f} m while rising at {:.2f} m/s",
                          e.since_inflection_s, e.inflection_depth_m, e.inflection_rise_m_s);
+      // The flown vehicle against this ocean's surface water: its mass, and the mass that
+      // would be neutral there (hull volume at the surface, vehicle/hull_volume.hpp).
+      if (!m.ocean || !m.vehicle) return {why, {}};
+      const ocean::WaterProperties w0 = m.ocean->water_at(0.0);
+      const double neutral_kg =
+          w0.density_kg_m3 *
+          vehicle::hull_volume_m3(*m.vehicle, w0.pressure_dbar, w0.temperature_c);
       return {why,
-              "the engine could not make the glider heavy before it reached the surface: try a "
-              "deeper mission.yoyo.climb_depth_m, a smaller buoyancy_fraction or a shallower "
-              "pitch_deg; or, if the vehicle is ballasted for lighter water than this ocean's "
-              "(east-sea-60kg is neutral in the East Sea's summer surface water, 1023 kg/m3), "
-              "re-ballast it for this ocean with glidekit trim"};
+              fmt::format("the engine could not make the glider heavy before it reached the "
+                          "surface: try a deeper mission.yoyo.climb_depth_m, a smaller "
+                          "buoyancy_fraction or a shallower pitch_deg; or, if the vehicle is "
+                          "ballasted for lighter water than this ocean's ({} weighs {:.3f} kg; "
+                          "neutral in this ocean's surface water, {:.2f} kg/m3, is {:.3f} kg), "
+                          "re-ballast it for this ocean with glidekit trim",
+                          m.name, m.vehicle->mass_kg(), w0.density_kg_m3, neutral_kg)};
     }
     case EndCode::hit_bottom:
       return {fmt::format("hit the bottom ({:.1f} m) at t = {:.1f} s, {:.0f} m north and {:.0f} m "
