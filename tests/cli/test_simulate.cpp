@@ -202,5 +202,18 @@ TEST(SimulateCli, TheSummaryNamesEachPhasesHeadingDesign) {
   }
 }
 
+// The automatic RK4 step holds the fastest mode at both ends of the band, not only mid-band:
+// slocum-like's rigid hull is lightest at the bottom and climbs from 1300 m at 1.6 m/s, where
+// the mid-band step (1/9 s) let the roll grow until the state was NaN at t = 3059 s. Choosing
+// the step from the mid-band glides alone fails this.
+TEST(SimulateCli, TheAutomaticStepHoldsTheFastestModeAtTheBandsEnds) {
+  const auto r = testing::run_glidekit(
+      "simulate --vehicle slocum-like --set mission.yoyo.dive_depth_m=1300 --cycles 1 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["end_code"], "completed_cycles") << j["end_reason"];
+  EXPECT_LT(j["step_s"].get<double>(), 1.0 / 9.0);
+}
+
 }  // namespace
 }  // namespace glidekit

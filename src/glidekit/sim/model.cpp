@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "glidekit/analysis/steady_glide.hpp"
 #include "glidekit/core/error.hpp"
@@ -24,9 +25,10 @@ struct PhaseGlides {
 
 PhaseGlides phase_glides(const vehicle::Vehicle& v,
                          const std::shared_ptr<const hydro::HydroModel>& h,
-                         const dynamics::WaterTable& water, const control::YoyoParams& y) {
+                         const dynamics::WaterTable& water, const control::YoyoParams& y,
+                         std::optional<double> at_depth_m = std::nullopt) {
   PhaseGlides g;
-  g.depth_m = 0.5 * (y.dive_depth_m + y.climb_depth_m);
+  g.depth_m = at_depth_m.value_or(0.5 * (y.dive_depth_m + y.climb_depth_m));
   const ocean::WaterProperties w = water.at(g.depth_m);
   const double V_hull = vehicle::hull_volume_m3(v, w.pressure_dbar, w.temperature_c);
   const analysis::SteadyGlide sg(
@@ -115,12 +117,19 @@ void Model::finalize() {
                          tick_period_s(), control.heading);
   // The RK4 step within its stability region for the vehicle's fastest mode at either glide
   // (|lambda h| <= 2.5 of RK4's ~2.8; sim/yaw_dynamics.hpp): a stiff roll damping, for one,
-  // would otherwise grow without bound once the roll is excited.
+  // would otherwise grow without bound once the roll is excited. The glides at both ends of
+  // the band count as well as the mid-band's: the modes scale with the speed, and a hull
+  // stiffer than the water is lightest, and climbs fastest, at the bottom (slocum-like's
+  // rigid hull climbs from 1300 m at 1.6 m/s, where a mid-band step diverged).
   if (settings.step_auto && settings.integrator == IntegratorKind::rk4) {
     double rate = 0;
-    for (const analysis::GlideSolution* gs : {&glides.dive, &glides.climb})
-      if (const std::optional<SteadyPoint> p = steady_point(*gs, glides.depth_m))
-        rate = std::max(rate, fastest_mode_rate(dyn, *p));
+    for (const double z : {control.yoyo.climb_depth_m, glides.depth_m, control.yoyo.dive_depth_m}) {
+      const PhaseGlides at =
+          z == glides.depth_m ? glides : phase_glides(*vehicle, hydro, dyn.water, control.yoyo, z);
+      for (const analysis::GlideSolution* gs : {&at.dive, &at.climb})
+        if (const std::optional<SteadyPoint> p = steady_point(*gs, at.depth_m))
+          rate = std::max(rate, fastest_mode_rate(dyn, *p));
+    }
     const double period = tick_period_s();
     if (rate > 0 && 2.5 / rate < settings.step_s)
       settings.step_s = period / std::ceil(period / (2.5 / rate));
