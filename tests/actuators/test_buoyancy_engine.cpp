@@ -78,19 +78,25 @@ TEST(BuoyancyEngine, RatesInterpolateBetweenTablePoints) {
   EXPECT_NEAR(volume_at(s, 12.0), -kRange + 75e-6 - 20e-6, 1e-15);
 }
 
+/// The pump's energy over a full stroke out (-kRange to +kRange), commanded again every 1 s
+/// tick (zero-order hold) at a constant pressure; the valve must draw nothing meanwhile.
+double full_stroke_pump_energy(const BuoyancyEngineParams& p, double pressure) {
+  BuoyancyEngineState s = initial_buoyancy_engine(kRange, -kRange);
+  double energy = 0.0;
+  double t = 0.0;
+  for (int k = 0; k < 200; ++k, t += 1.0) {
+    command(p, kRange, s, t, kRange, pressure);
+    energy += pump_energy_between(s, t, t + 1.0);
+    EXPECT_EQ(return_energy_between(s, t, t + 1.0), 0.0);
+  }
+  EXPECT_DOUBLE_EQ(volume_at(s, t), kRange) << "at " << pressure << " dbar";
+  return energy;
+}
+
 TEST(BuoyancyEngine, PumpEnergyAtConstantPressureIsTablePowerTimesTime) {
   const BuoyancyEngineParams p = default_buoyancy_engine(kRange);
   for (double pressure : {0.0, 37.0, 150.0, 200.0, 250.0}) {
-    BuoyancyEngineState s = initial_buoyancy_engine(kRange, -kRange);
-    // Full stroke, commanded again every 1 s tick (zero-order hold), pressure constant.
-    double energy = 0.0;
-    double t = 0.0;
-    for (int k = 0; k < 200; ++k, t += 1.0) {
-      command(p, kRange, s, t, kRange, pressure);
-      energy += pump_energy_between(s, t, t + 1.0);
-      EXPECT_EQ(return_energy_between(s, t, t + 1.0), 0.0);
-    }
-    EXPECT_DOUBLE_EQ(volume_at(s, t), kRange);
+    const double energy = full_stroke_pump_energy(p, pressure);
     const double time = 2 * kRange / p.pump_rate_m3_s(pressure);
     const double expected = p.pump_power_w(pressure) * time;
     EXPECT_NEAR(energy, expected, 1e-12 * expected) << "at " << pressure << " dbar";
@@ -106,17 +112,7 @@ TEST(BuoyancyEngine, PumpEnergyKeepsRisingPastTheTableAsHydraulicWork) {
   const BuoyancyEngineParams p = default_buoyancy_engine(kRange);
   EXPECT_NEAR(deep_pump_efficiency(p), 0.65, 1e-12);  // the built-in table's eta
   const double dv = 2 * kRange;
-  const auto stroke_energy = [&](double pressure) {
-    BuoyancyEngineState s = initial_buoyancy_engine(kRange, -kRange);
-    double energy = 0.0;
-    double t = 0.0;
-    for (int k = 0; k < 200; ++k, t += 1.0) {
-      command(p, kRange, s, t, kRange, pressure);
-      energy += pump_energy_between(s, t, t + 1.0);
-    }
-    EXPECT_DOUBLE_EQ(volume_at(s, t), kRange) << "at " << pressure << " dbar";
-    return energy;
-  };
+  const auto stroke_energy = [&](double pressure) { return full_stroke_pump_energy(p, pressure); };
   const double t_stroke = dv / p.pump_rate_m3_s(250.0);  // rate held past the table
   const double no_load_j = 5.0 * t_stroke;
   const auto hydraulic_j = [&](double pressure) { return stroke_energy(pressure) - no_load_j; };
