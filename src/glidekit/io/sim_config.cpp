@@ -226,7 +226,7 @@ SimRun read_sim_run(const RunTree& run, const SimOverrides& overrides) {
     // interval that is not a whole number of ticks would be silently rounded up or give
     // uneven rows.
     const double period = 1.0 / m.control.rate_hz, ticks = m.settings.output_interval_s / period;
-    if (ticks < 1.0 - 1e-9 || std::abs(ticks - std::round(ticks)) > 1e-9 * ticks)
+    if (std::abs(ticks - std::round(ticks)) > 1e-9 * ticks)  // also every interval under a tick
       sr.fail("output_interval_s",
               fmt::format("expected a whole number of controller periods ({:g} s at "
                           "simulation.controller_rate_hz {:g}): the rows are recorded at the "

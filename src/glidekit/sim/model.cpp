@@ -123,13 +123,14 @@ void Model::finalize() {
   // rigid hull climbs from 1300 m at 1.6 m/s, where a mid-band step diverged).
   if (settings.step_auto && settings.integrator == IntegratorKind::rk4) {
     double rate = 0;
-    for (const double z : {control.yoyo.climb_depth_m, glides.depth_m, control.yoyo.dive_depth_m}) {
-      const PhaseGlides at =
-          z == glides.depth_m ? glides : phase_glides(*vehicle, hydro, dyn.water, control.yoyo, z);
-      for (const analysis::GlideSolution* gs : {&at.dive, &at.climb})
-        if (const std::optional<SteadyPoint> p = steady_point(*gs, at.depth_m))
+    const PhaseGlides top =
+        phase_glides(*vehicle, hydro, dyn.water, control.yoyo, control.yoyo.climb_depth_m);
+    const PhaseGlides bottom =
+        phase_glides(*vehicle, hydro, dyn.water, control.yoyo, control.yoyo.dive_depth_m);
+    for (const PhaseGlides* at : {&top, &glides, &bottom})
+      for (const analysis::GlideSolution* gs : {&at->dive, &at->climb})
+        if (const std::optional<SteadyPoint> p = steady_point(*gs, at->depth_m))
           rate = std::max(rate, fastest_mode_rate(dyn, *p));
-    }
     const double period = tick_period_s();
     if (rate > 0 && 2.5 / rate < settings.step_s)
       settings.step_s = period / std::ceil(period / (2.5 / rate));

@@ -54,12 +54,14 @@ io::EndText end_text(const sim::Model& m, const sim::EndCondition& e) {
     case EndCode::too_heavy_to_climb:
       return {preflight_failure(m, e), preflight_advice(e)};
     case EndCode::non_finite_state:
-      return {fmt::format("the state became NaN or infinite at t = {:.1f} s", e.t_s),
-              "a state that grows without bound within a few seconds is usually the fixed RK4 "
-              "step outside the stability region of the fastest mode at this speed (the "
-              "automatic step is chosen at the mid-band glides, sim/model.cpp): try a smaller "
-              "simulation.step_s or simulation.integrator: dopri5, and check the speed and "
-              "angles in the time series before it"};
+      return {
+          fmt::format("the state became NaN or infinite at t = {:.1f} s", e.t_s),
+          "a state that grows without bound within a few seconds is usually the fixed RK4 "
+          "step outside the stability region of the fastest mode at this speed (the "
+          "automatic step is chosen from the steady glides at the band's top, middle and bottom, "
+          "sim/model.cpp): try a smaller "
+          "simulation.step_s or simulation.integrator: dopri5, and check the speed and "
+          "angles in the time series before it"};
     case EndCode::pitch_envelope:
       return {outside("pitch", e), {}};
     case EndCode::roll_envelope:

@@ -335,15 +335,14 @@ json steady_doc(const io::RunTree& tree, bool vehicle_only, const SteadyRequest&
     r.net_mass_kg *= mirror;
     r.angle_deg *= mirror;
     const double a = r.angle_deg * kDegToRad;
-    const analysis::SteadyGlide& solver = glide_solver;
     if (r.mode == "inverse")
-      r.sol = solver.from_speed_and_glide_angle(r.speed_m_s, a);
+      r.sol = glide_solver.from_speed_and_glide_angle(r.speed_m_s, a);
     else if (r.mode == "pitch")
-      r.sol = solver.from_net_mass_and_pitch(r.net_mass_kg, a);
+      r.sol = glide_solver.from_net_mass_and_pitch(r.net_mass_kg, a);
     else if (r.mode == "glide-angle")
-      r.sol = solver.from_net_mass_and_glide_angle(r.net_mass_kg, a);
+      r.sol = glide_solver.from_net_mass_and_glide_angle(r.net_mass_kg, a);
     else
-      r.sol = solver.max_horizontal_speed(r.net_mass_kg);
+      r.sol = glide_solver.max_horizontal_speed(r.net_mass_kg);
     if (!turning) {
       rows.push_back(std::move(r));
       return;
